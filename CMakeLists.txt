@@ -1,0 +1,102 @@
+cmake_minimum_required(VERSION 3.25)
+project(glance VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Fresnel-modulated environment reflections (after Olano 2010)")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(GLANCE_WERROR "Treat compiler warnings as errors" OFF)
+option(GLANCE_BUILD_TESTS "Build the test suite" ON)
+option(GLANCE_BUILD_BENCH "Build the benchmarks" ON)
+option(GLANCE_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+
+include(GNUInstallDirs)
+
+find_package(embree 3 REQUIRED)
+find_package(TBB REQUIRED)
+find_package(OpenEXR 3 REQUIRED)
+find_package(tinyobjloader REQUIRED)
+find_package(TinyGLTF REQUIRED)
+find_package(glm REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+
+set(GLANCE_WARNINGS -Wall -Wextra -Wpedantic -Wshadow)
+if(GLANCE_WERROR)
+  list(APPEND GLANCE_WARNINGS -Werror)
+endif()
+if(GLANCE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+add_library(glance SHARED
+  src/image/image.cpp
+  src/image/radiance_hdr.cpp
+  src/image/pfm.cpp
+  src/image/exr.cpp
+  src/image/tonemap.cpp
+  src/image/atomic_file.cpp
+  src/env/envmap.cpp
+  src/env/light.cpp
+  src/env/sh.cpp
+  src/env/default_env.cpp
+  src/scene/mesh.cpp
+  src/scene/obj.cpp
+  src/scene/gltf.cpp
+  src/scene/builtin.cpp
+  src/scene/camera.cpp
+  src/render/render.cpp
+  src/cli/parse.cpp
+  src/cli/cli.cpp
+)
+add_library(glance::glance ALIAS glance)
+set_target_properties(glance PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+target_include_directories(glance PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_definitions(glance PUBLIC GLM_FORCE_XYZW_ONLY
+  PRIVATE GLANCE_VERSION="${PROJECT_VERSION}")
+target_compile_options(glance PRIVATE ${GLANCE_WARNINGS})
+target_link_libraries(glance
+  PUBLIC glm::glm
+  PRIVATE embree TBB::tbb OpenEXR::OpenEXR tinyobjloader::tinyobjloader TinyGLTF::TinyGLTF
+          CLI11::CLI11 fmt::fmt PkgConfig::STB)
+
+add_executable(glance_cli app/main.cpp)
+set_target_properties(glance_cli PROPERTIES OUTPUT_NAME glance)
+target_compile_options(glance_cli PRIVATE ${GLANCE_WARNINGS})
+target_link_libraries(glance_cli PRIVATE glance)
+
+# --- install: library, headers, CMake package, program ---------------------------------
+install(TARGETS glance EXPORT glanceTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS glance_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/glance DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT glanceTargets NAMESPACE glance:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/glance)
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/glanceConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/glanceConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/glance)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/glanceConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/glanceConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/glanceConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/glance)
+
+if(GLANCE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(GLANCE_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,89 @@
+// glance/env.h — the equirectangular (lat-long) environment map and the light found in it.
+//
+// Convention (Blender, three.js and F3D agree): +Y is up; a direction d = (x, y, z) maps to
+//   u = 0.5 + atan2(z, x) / (2π),   v = acos(y) / π,
+// with (u, v) = (0, 0) at the top-left corner of the image and texel (i, j) centred at
+// ((i + 0.5)/W, (j + 0.5)/H). The centre of the panorama (u = 0.5) lies toward +X; a camera
+// looking toward −Z sees the column u = 0.25. Lookups are bilinear, wrapping in u.
+#pragma once
+
+#include "glance/image.h"
+
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace glance {
+
+glm::vec2 direction_to_uv(glm::vec3 d);
+glm::vec3 uv_to_direction(glm::vec2 uv);
+
+/// Exact solid angle of one texel in row j of a W × H lat-long map:
+/// (2π / W) · (cos θ_top − cos θ_bottom).
+double texel_solid_angle(int j, int width, int height);
+
+/// Irradiance from nine spherical-harmonic coefficients of radiance (Ramamoorthi & Hanrahan 2001,
+/// "An Efficient Representation for Irradiance Environment Maps", Eqs. 7 and 13).
+struct IrradianceSH {
+    std::array<glm::vec3, 9> coeffs{}; ///< L_lm for l ≤ 2, in the order of sh_basis()
+    glm::vec3 irradiance(glm::vec3 n) const;
+};
+std::array<float, 9> sh_basis(glm::vec3 d);
+
+/// The light glance places at the brightest point of the map (see docs/ARCHITECTURE.md, "Light").
+struct EnvLight {
+    glm::vec3 direction{0.0f, 1.0f, 0.0f}; ///< unit vector toward the light, world space
+    glm::vec3 irradiance{0.0f};            ///< RGB irradiance at normal incidence from its region
+    float solid_angle = 0.0f;              ///< of the region, steradians
+    int peak_x = 0, peak_y = 0;            ///< texel of the blurred maximum
+    /// Chromaticity: irradiance / its luminance (all ones for a black map).
+    glm::vec3 colour() const;
+    float intensity() const; ///< luminance of irradiance
+};
+
+struct EnvStats {
+    float min_luminance = 0.0f, max_luminance = 0.0f;
+    float dynamic_range_stops = 0.0f; ///< log2(max / smallest positive luminance)
+    float sky_level = 0.0f;           ///< 95th percentile (by solid angle) of luminance outside the light
+    long long replaced_texels = 0;    ///< NaN, Inf or negative values set to 0 on load
+};
+
+enum class EnvRange { Hdr, Ldr };
+
+class Environment {
+  public:
+    /// Takes a lat-long map; rotate_deg turns the environment about +Y (right-handed).
+    explicit Environment(Image map, float rotate_deg = 0.0f, std::string name = "environment");
+
+    glm::vec3 radiance(glm::vec3 world_dir) const; ///< bilinear lookup
+    const EnvLight& light() const { return light_; }
+    const EnvStats& stats() const { return stats_; }
+    /// Irradiance from everything but the light's region (so the light is not counted twice).
+    glm::vec3 ambient_irradiance(glm::vec3 world_n) const;
+    const Image& image() const { return map_; }
+    const std::string& name() const { return name_; }
+    /// 8-bit version (the note's image c): scale so sky_level maps to 1, clamp to [0, 1], quantize
+    /// to 8-bit sRGB, decode and scale back, so only the range above the sky is lost.
+    Environment to_ldr() const;
+
+  private:
+    Image map_;
+    float rotate_rad_;
+    std::string name_;
+    EnvLight light_;
+    EnvStats stats_;
+    IrradianceSH sh_; ///< map space
+};
+
+/// The built-in environment (no file): blue sky gradient, ground, and a sun of radius 0.5° about
+/// 10^5 times brighter than the sky at the horizon.
+Image make_default_environment(int width = 1024);
+
+/// "default" or a path to .hdr/.exr/.pfm/.png/.jpg. Throws glance::Error naming the file.
+Environment load_environment(const std::string& spec, EnvRange range = EnvRange::Hdr, float rotate_deg = 0.0f);
+
+} // namespace glance

@@ -1,0 +1,182 @@
+// glance/fresnel.h — every Fresnel form glance uses, in one header.
+//
+// Conventions (all functions):
+//   cos_i  cosine of the angle of incidence, N·V, with N on the side the light arrives from
+//          when cos_i > 0. cos_i < 0 means arrival from the other side: eta is inverted, as in
+//          pbrt-v4 FrDielectric. Inputs are clamped to [-1, 1].
+//   eta    relative index n2/n1 (transmitted side over incident side). eta > 1: entering a
+//          denser medium (air to glass, 1.5); eta < 1: leaving it, with total internal
+//          reflection (TIR) past the critical angle asin(eta).
+//   s      E perpendicular to the plane of incidence (TE). This is what Olano's note calls
+//          "polarized parallel to the surface". pbrt's r_perp.
+//   p      E in the plane of incidence (TM). pbrt's r_parl. Zero at Brewster's angle atan(eta).
+//
+// All functions are templates on the value type T (float, double; a SIMD batch type later).
+// They use only arithmetic, comparisons and sqrt/abs found by argument-dependent lookup; the
+// branches are on edge cases (TIR, eta = 1) that a batch version turns into masks.
+#pragma once
+
+#include <cmath>
+
+namespace glance::fresnel {
+
+template <class T> constexpr T clamp_cos(T c) { return c < T(-1) ? T(-1) : (c > T(1) ? T(1) : c); }
+
+/// Reflectance for each linear polarization.
+template <class T> struct Polarized {
+    T s; ///< E perpendicular to the plane of incidence (the note's "parallel to the surface")
+    T p; ///< E in the plane of incidence; 0 at Brewster's angle
+};
+
+/// cos θt of the refracted ray by Snell's law, sin θt = sin θi / eta, for cos_i ≥ 0.
+/// Returns 0 at and past the critical angle (TIR: no refracted ray); is_tir() says which.
+template <class T> inline T refracted_cos(T cos_i, T eta) {
+    using std::sqrt;
+    const T c = clamp_cos(cos_i);
+    const T sin2_t = (T(1) - c * c) / (eta * eta);
+    return sin2_t >= T(1) ? T(0) : sqrt(T(1) - sin2_t);
+}
+
+/// True where light arriving at cos_i ≥ 0 onto relative index eta is totally reflected.
+template <class T> constexpr bool is_tir(T cos_i, T eta) {
+    const T c = clamp_cos(cos_i);
+    return (T(1) - c * c) >= eta * eta;
+}
+
+/// Exact dielectric reflectance per polarization (Born & Wolf, Principles of Optics, §1.5.2;
+/// Hecht, Optics, Eqs. 4.42–4.43), with n1 = 1, n2 = eta:
+///   r_s = (cos_i − eta cos_t) / (cos_i + eta cos_t),  r_p = (eta cos_i − cos_t) / (eta cos_i + cos_t)
+/// and R = r². TIR gives {1, 1}; eta = 1 gives {0, 0}.
+template <class T> inline Polarized<T> dielectric_sp(T cos_i, T eta) {
+    T c = clamp_cos(cos_i);
+    if (c < T(0)) { // arriving from the transmitted side: swap the media
+        eta = T(1) / eta;
+        c = -c;
+    }
+    if (eta == T(1)) return {T(0), T(0)}; // index-matched: no interface
+    if (is_tir(c, eta)) return {T(1), T(1)};
+    const T ct = refracted_cos(c, eta);
+    const T rs = (c - eta * ct) / (c + eta * ct);
+    const T rp = (eta * c - ct) / (eta * c + ct);
+    return {rs * rs, rp * rp};
+}
+
+/// The same with the two indices given: n1 on the incident side, n2 on the transmitted side.
+template <class T> inline Polarized<T> dielectric_sp(T cos_i, T n1, T n2) { return dielectric_sp(cos_i, n2 / n1); }
+
+/// Exact unpolarized dielectric reflectance, (s + p) / 2.
+template <class T> inline T dielectric(T cos_i, T eta) {
+    const Polarized<T> r = dielectric_sp(cos_i, eta);
+    return T(0.5) * (r.s + r.p);
+}
+template <class T> inline T dielectric(T cos_i, T n1, T n2) { return dielectric(cos_i, n2 / n1); }
+
+/// Cook & Torrance 1982, "A Reflectance Model for Computer Graphics", Eq. (closed Fresnel form):
+///   F = ½ (g−c)²/(g+c)² · (1 + (c(g+c)−1)² / (c(g−c)+1)²),  g = sqrt(eta² + c² − 1).
+/// Olano's note prints g = n² + c² − 1 without the square root: a typo. With the root the form is
+/// algebraically the exact unpolarized reflectance (tests/fresnel checks this to 1e-12).
+/// g² ≤ 0 is TIR: 1. eta = 1 gives 0 (the form is 0/0 at c = 0 there).
+template <class T> inline T cook_torrance(T cos_i, T eta) {
+    using std::sqrt;
+    T c = clamp_cos(cos_i);
+    if (c < T(0)) {
+        eta = T(1) / eta;
+        c = -c;
+    }
+    if (eta == T(1)) return T(0);
+    const T g2 = eta * eta + c * c - T(1);
+    if (g2 <= T(0)) return T(1);
+    const T g = sqrt(g2);
+    const T a = (g - c) / (g + c);
+    const T b = (c * (g + c) - T(1)) / (c * (g - c) + T(1));
+    return T(0.5) * a * a * (T(1) + b * b);
+}
+
+/// Reflectance at normal incidence: F0 = ((n1 − n2)/(n1 + n2))² = ((eta − 1)/(eta + 1))².
+template <class T> constexpr T f0_from_ior(T eta) {
+    const T r = (eta - T(1)) / (eta + T(1));
+    return r * r;
+}
+/// The inverse of f0_from_ior on the branch eta ≥ 1: eta = (1 + √F0)/(1 − √F0). F0 < 1.
+template <class T> inline T ior_from_f0(T f0) {
+    using std::sqrt;
+    const T r = sqrt(f0);
+    return (T(1) + r) / (T(1) - r);
+}
+
+template <class T> constexpr T pow5(T x) {
+    const T x2 = x * x;
+    return x2 * x2 * x;
+}
+
+/// Schlick 1994, "An Inexpensive BRDF Model for Physically-based Rendering", Eq. 24:
+///   F = F0 + (1 − F0)(1 − c)^5.
+template <class T> constexpr T schlick(T f0, T cos_i) {
+    const T c = clamp_cos(cos_i);
+    return f0 + (T(1) - f0) * pow5(T(1) - c);
+}
+
+/// Schlick with edge control: F = F0 + (F90 − F0)(1 − c)^5, where F90 is the reflectance at
+/// 90° (Filament F_Schlick(f0, f90, VoH); three.js). Olano's note prints F0 + F90(1 − c)^5,
+/// which is the same only if its F90 means F90 − F0.
+template <class T> constexpr T schlick(T f0, T f90, T cos_i) {
+    const T c = clamp_cos(cos_i);
+    return f0 + (f90 - f0) * pow5(T(1) - c);
+}
+
+/// Schlick for a dielectric interface of relative index eta. Leaving a denser medium (eta < 1)
+/// the approximation is made in the denser medium, so it uses the transmitted cosine and
+/// returns 1 past the critical angle (as Mitsuba 3 calc_schlick does).
+template <class T> inline T schlick_dielectric(T cos_i, T eta) {
+    T c = clamp_cos(cos_i);
+    if (c < T(0)) {
+        eta = T(1) / eta;
+        c = -c;
+    }
+    const T f0 = f0_from_ior(eta);
+    if (eta >= T(1)) return schlick(f0, c);
+    if (is_tir(c, eta)) return T(1);
+    return schlick(f0, refracted_cos(c, eta));
+}
+
+/// Exact reflectance of a conductor with complex relative index eta + i·k, per polarization.
+/// Closed real form of the complex Fresnel equations (Born & Wolf §14.2; written out in
+/// S. Lagarde, "Memo on Fresnel equations", 2013): with s² = 1 − c²,
+///   a² + b² = sqrt((eta² − k² − s²)² + 4 eta² k²),  a = sqrt((a² + b² + eta² − k² − s²)/2)
+///   Rs = (a²+b² − 2ac + c²) / (a²+b² + 2ac + c²)
+///   Rp = Rs · (c²(a²+b²) − 2a c s² + s⁴) / (c²(a²+b²) + 2a c s² + s⁴)
+/// With k = 0 this is dielectric_sp (including TIR for eta < 1). cos_i is taken as |cos_i|:
+/// a conductor is opaque, so light always arrives from outside.
+template <class T> inline Polarized<T> conductor_sp(T cos_i, T eta, T k) {
+    using std::abs;
+    using std::sqrt;
+    const T c = abs(clamp_cos(cos_i));
+    const T c2 = c * c;
+    const T s2 = T(1) - c2;
+    const T t0 = eta * eta - k * k - s2;
+    const T a2b2 = sqrt(t0 * t0 + T(4) * eta * eta * k * k);
+    const T a2 = T(0.5) * (a2b2 + t0);
+    const T a = sqrt(a2 > T(0) ? a2 : T(0));
+    const T t1 = a2b2 + c2;
+    const T t2 = T(2) * a * c;
+    const T rs_den = t1 + t2;
+    const T rs = rs_den > T(0) ? (t1 - t2) / rs_den : T(1);
+    const T t3 = c2 * a2b2 + s2 * s2;
+    const T t4 = t2 * s2;
+    const T rp_den = t3 + t4;
+    const T rp = rp_den > T(0) ? rs * (t3 - t4) / rp_den : T(1);
+    return {rs, rp};
+}
+
+/// Exact unpolarized conductor reflectance (one call per RGB channel).
+template <class T> inline T conductor(T cos_i, T eta, T k) {
+    const Polarized<T> r = conductor_sp(cos_i, eta, k);
+    return T(0.5) * (r.s + r.p);
+}
+
+/// Reflectance at normal incidence of a conductor: ((eta − 1)² + k²) / ((eta + 1)² + k²).
+template <class T> constexpr T conductor_f0(T eta, T k) {
+    return ((eta - T(1)) * (eta - T(1)) + k * k) / ((eta + T(1)) * (eta + T(1)) + k * k);
+}
+
+} // namespace glance::fresnel

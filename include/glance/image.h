@@ -1,0 +1,74 @@
+// glance/image.h — a linear float RGB(A) image, its loaders and writers.
+//
+// Pixels are scene-referred linear radiance, row-major, row 0 at the top. 8-bit inputs (PNG,
+// JPEG) are taken as sRGB and decoded to linear on load. Writers pick the format from the file
+// extension: .png (exposure, tone map, sRGB, 8 bits) and the linear .exr, .hdr and .pfm (radiance
+// × 2^exposure, no tone map). Every write goes to a temporary file in the target folder that is
+// renamed over the target only once complete, so a failure never leaves a half-written image.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace glance {
+
+/// Refused before allocation: larger images are treated as hostile or absurd input.
+struct ImageLimits {
+    int max_side = 32768;
+    std::int64_t max_pixels = std::int64_t(1) << 28;
+};
+
+/// Throws glance::Error("<what>: <w>x<h> ...") when w × h is not a sane image size.
+void check_image_size(std::string_view what, std::int64_t width, std::int64_t height,
+                      const ImageLimits& limits = {});
+
+struct Image {
+    int width = 0;
+    int height = 0;
+    int channels = 3; ///< 3 (RGB) or 4 (RGBA, alpha not premultiplied)
+    std::vector<float> pixels;
+
+    Image() = default;
+    Image(int w, int h, int c);
+
+    float* at(int x, int y) { return pixels.data() + (std::size_t(y) * width + x) * channels; }
+    const float* at(int x, int y) const { return pixels.data() + (std::size_t(y) * width + x) * channels; }
+    bool empty() const { return pixels.empty(); }
+};
+
+/// Loads .hdr (Radiance RGBE), .exr, .png, .jpg/.jpeg and .pfm, detected by content, not name.
+/// Throws glance::Error naming the file on anything it cannot read completely.
+Image load_image(const std::string& path, const ImageLimits& limits = {});
+
+enum class ToneMap { None, Reinhard, Aces };
+
+/// Parses "none", "reinhard", "aces"; throws glance::Error otherwise.
+ToneMap parse_tone_map(std::string_view name);
+
+struct WriteOptions {
+    float exposure = 0.0f;            ///< stops: every format is scaled by 2^exposure
+    ToneMap tone_map = ToneMap::Aces; ///< PNG only; linear formats are never tone mapped
+};
+
+enum class ImageFormat { Png, Exr, Hdr, Pfm };
+
+/// The output format for a path, from its extension; throws glance::Error for any other.
+ImageFormat format_from_path(const std::string& path);
+
+/// Writes atomically (temporary file, then rename). Throws glance::Error on failure.
+void write_image(const std::string& path, const Image& image, const WriteOptions& options = {});
+
+/// Throws glance::Error if a file cannot be created at path (checked before long work starts).
+void check_writable(const std::string& path);
+
+// Colour helpers shared by the loaders, writers and tone maps.
+float srgb_to_linear(float v);
+float linear_to_srgb(float v);
+float tone_map(float v, ToneMap op);
+inline float luminance(float r, float g, float b) { return 0.2126f * r + 0.7152f * g + 0.0722f * b; } // Rec. 709
+
+} // namespace glance

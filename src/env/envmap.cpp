@@ -1,0 +1,116 @@
+#include "glance/env.h"
+
+#include "glance/error.h"
+#include "light_search.h"
+
+#include <glm/glm.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace glance {
+
+namespace {
+constexpr float kPi = std::numbers::pi_v<float>;
+
+// Rotation about +Y by angle a (right-handed): x' = x cos a + z sin a, z' = −x sin a + z cos a.
+glm::vec3 rotate_y(glm::vec3 d, float a) {
+    const float c = std::cos(a), s = std::sin(a);
+    return {c * d.x + s * d.z, d.y, -s * d.x + c * d.z};
+}
+
+// NaN, Inf and negative radiance cannot be rendered; they become 0 and are counted.
+long long sanitize(Image& map) {
+    long long replaced = 0;
+    for (float& v : map.pixels)
+        if (!std::isfinite(v) || v < 0.0f) {
+            replaced += !(v < 0.0f && v > -0.01f); // DWAB's small negative overshoot is not news
+            v = 0.0f;
+        }
+    return replaced;
+}
+} // namespace
+
+glm::vec2 direction_to_uv(glm::vec3 d) {
+    const float y = std::clamp(d.y, -1.0f, 1.0f);
+    return {0.5f + std::atan2(d.z, d.x) / (2.0f * kPi), std::acos(y) / kPi};
+}
+
+glm::vec3 uv_to_direction(glm::vec2 uv) {
+    const float phi = (uv.x - 0.5f) * 2.0f * kPi, theta = uv.y * kPi;
+    const float st = std::sin(theta);
+    return {st * std::cos(phi), std::cos(theta), st * std::sin(phi)};
+}
+
+double texel_solid_angle(int j, int width, int height) {
+    const double t0 = std::numbers::pi * j / height, t1 = std::numbers::pi * (j + 1) / height;
+    return 2.0 * std::numbers::pi / width * (std::cos(t0) - std::cos(t1));
+}
+
+glm::vec3 EnvLight::colour() const {
+    const float y = intensity();
+    return y > 0.0f ? irradiance / y : glm::vec3(1.0f);
+}
+float EnvLight::intensity() const { return luminance(irradiance.x, irradiance.y, irradiance.z); }
+
+Environment::Environment(Image map, float rotate_deg, std::string name)
+    : map_(std::move(map)), rotate_rad_(rotate_deg * kPi / 180.0f), name_(std::move(name)) {
+    if (map_.empty()) throw Error(name_ + ": empty environment map");
+    if (!std::isfinite(rotate_deg)) throw Error("--env-rotate: must be a finite number of degrees");
+    if (map_.channels != 3) { // drop alpha: an environment is radiance only
+        Image rgb(map_.width, map_.height, 3);
+        for (std::size_t i = 0, n = std::size_t(map_.width) * map_.height; i < n; ++i)
+            for (int c = 0; c < 3; ++c) rgb.pixels[i * 3 + c] = map_.pixels[i * map_.channels + c];
+        map_ = std::move(rgb);
+    }
+    const long long replaced = sanitize(map_);
+    detail::LightRegion region = detail::find_light(map_);
+    stats_ = detail::measure(map_, region.mask);
+    stats_.replaced_texels = replaced;
+    sh_ = detail::project_sh(map_, region.mask);
+    light_ = region.light;
+    light_.direction = rotate_y(light_.direction, rotate_rad_);
+}
+
+// The SH coefficients stay in map space; rotating the query is simpler than rotating them.
+glm::vec3 Environment::ambient_irradiance(glm::vec3 world_n) const {
+    return sh_.irradiance(rotate_y(world_n, -rotate_rad_));
+}
+
+glm::vec3 Environment::radiance(glm::vec3 world_dir) const {
+    const glm::vec2 uv = direction_to_uv(rotate_y(world_dir, -rotate_rad_));
+    const float x = uv.x * map_.width - 0.5f, y = uv.y * map_.height - 0.5f;
+    const float fx = std::floor(x), fy = std::floor(y);
+    const float tx = x - fx, ty = y - fy;
+    const int w = map_.width, h = map_.height;
+    const int x0 = ((int(fx) % w) + w) % w, x1 = (x0 + 1) % w;
+    const int y0 = std::clamp(int(fy), 0, h - 1), y1 = std::clamp(int(fy) + 1, 0, h - 1);
+    const auto texel = [&](int i, int j) {
+        const float* p = map_.at(i, j);
+        return glm::vec3(p[0], p[1], p[2]);
+    };
+    const glm::vec3 top = texel(x0, y0) * (1.0f - tx) + texel(x1, y0) * tx;
+    const glm::vec3 bottom = texel(x0, y1) * (1.0f - tx) + texel(x1, y1) * tx;
+    return top * (1.0f - ty) + bottom * ty;
+}
+
+Environment Environment::to_ldr() const {
+    const float sky = stats_.sky_level > 0.0f ? stats_.sky_level : 1.0f;
+    Image ldr = map_;
+    for (float& v : ldr.pixels) {
+        const float code = std::round(linear_to_srgb(std::clamp(v / sky, 0.0f, 1.0f)) * 255.0f);
+        v = srgb_to_linear(code / 255.0f) * sky;
+    }
+    Environment out(std::move(ldr), rotate_rad_ * 180.0f / kPi, name_ + " (8-bit)");
+    out.stats_.replaced_texels = stats_.replaced_texels;
+    return out;
+}
+
+Environment load_environment(const std::string& spec, EnvRange range, float rotate_deg) {
+    Environment env = spec == "default" ? Environment(make_default_environment(), rotate_deg, "default")
+                                        : Environment(load_image(spec), rotate_deg, spec);
+    return range == EnvRange::Ldr ? env.to_ldr() : env;
+}
+
+} // namespace glance

@@ -1,0 +1,144 @@
+// The light for the Blinn-Phong layer, found at the brightest point of the map.
+//
+// Rule (also in docs/ARCHITECTURE.md):
+//  1. Luminance Y = Rec. 709 weights of each texel; ω_j its exact solid angle.
+//  2. Blur: Yb = Σ w ω Y / Σ w ω over the 3 × 3 neighbourhood with binomial weights w = [1 2 1] ⊗
+//     [1 2 1] (wrapping in u, clamped in v). Weighting by ω makes the blur an average over solid
+//     angle, so texels squeezed near the poles do not count extra; one hot texel is diluted by
+//     about 4× while a light a few texels wide keeps its level.
+//  3. The peak is the texel of largest Yb.
+//  4. The light's region: texels 8-connected to the peak whose own Y ≥ 5% of Yb(peak), within
+//     10° of the peak (a light, not a bright half of the sky).
+//  5. Direction = normalize(Σ_region ω Y d); irradiance E = Σ_region ω RGB (at normal incidence,
+//     the whole region treated as one distant light); solid angle = Σ_region ω.
+#include "light_search.h"
+
+#include <glm/glm.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace glance::detail {
+
+namespace {
+constexpr float kRegionThreshold = 0.05f; // of the blurred peak
+constexpr float kRegionRadiusDeg = 10.0f;
+
+std::vector<float> luminance_of(const Image& map) {
+    std::vector<float> y(std::size_t(map.width) * map.height);
+    for (int j = 0; j < map.height; ++j)
+        for (int i = 0; i < map.width; ++i) {
+            const float* p = map.at(i, j);
+            y[std::size_t(j) * map.width + i] = luminance(p[0], p[1], p[2]);
+        }
+    return y;
+}
+} // namespace
+
+LightRegion find_light(const Image& map) {
+    const int w = map.width, h = map.height;
+    const std::vector<float> y = luminance_of(map);
+    std::vector<double> omega(h);
+    for (int j = 0; j < h; ++j) omega[j] = texel_solid_angle(j, w, h);
+
+    // Steps 2 and 3: blurred maximum.
+    double best = -1.0;
+    int px = 0, py = 0;
+    for (int j = 0; j < h; ++j)
+        for (int i = 0; i < w; ++i) {
+            double num = 0.0, den = 0.0;
+            for (int dj = -1; dj <= 1; ++dj) {
+                const int jj = std::clamp(j + dj, 0, h - 1);
+                for (int di = -1; di <= 1; ++di) {
+                    const int ii = (i + di + w) % w;
+                    const double wt = (2 - std::abs(di)) * (2 - std::abs(dj)) * omega[jj];
+                    num += wt * y[std::size_t(jj) * w + ii];
+                    den += wt;
+                }
+            }
+            const double yb = num / den;
+            if (yb > best) {
+                best = yb;
+                px = i;
+                py = j;
+            }
+        }
+
+    // Step 4: flood fill from the peak.
+    LightRegion out;
+    out.mask.assign(std::size_t(w) * h, 0);
+    const float threshold = kRegionThreshold * float(best);
+    const glm::vec3 peak_dir = uv_to_direction({(px + 0.5f) / w, (py + 0.5f) / h});
+    const float min_cos = std::cos(kRegionRadiusDeg * std::numbers::pi_v<float> / 180.0f);
+    std::vector<std::pair<int, int>> stack{{px, py}};
+    out.mask[std::size_t(py) * w + px] = 1;
+    glm::dvec3 weighted_dir(0.0), e(0.0);
+    double solid_angle = 0.0;
+    while (!stack.empty()) {
+        const auto [i, j] = stack.back();
+        stack.pop_back();
+        const glm::vec3 d = uv_to_direction({(i + 0.5f) / w, (j + 0.5f) / h});
+        const float* p = map.at(i, j);
+        weighted_dir += omega[j] * double(y[std::size_t(j) * w + i]) * glm::dvec3(d);
+        e += omega[j] * glm::dvec3(p[0], p[1], p[2]);
+        solid_angle += omega[j];
+        for (int dj = -1; dj <= 1; ++dj)
+            for (int di = -1; di <= 1; ++di) {
+                const int jj = j + dj, ii = (i + di + w) % w;
+                if (jj < 0 || jj >= h) continue;
+                const std::size_t k = std::size_t(jj) * w + ii;
+                if (out.mask[k] || y[k] < threshold || !(y[k] > 0.0f)) continue;
+                const glm::vec3 dn = uv_to_direction({(ii + 0.5f) / w, (jj + 0.5f) / h});
+                if (glm::dot(dn, peak_dir) < min_cos) continue;
+                out.mask[k] = 1;
+                stack.emplace_back(ii, jj);
+            }
+    }
+    const double len = glm::length(weighted_dir);
+    out.light.direction = len > 0.0 ? glm::vec3(weighted_dir / len) : peak_dir;
+    out.light.irradiance = glm::vec3(e);
+    out.light.solid_angle = float(solid_angle);
+    out.light.peak_x = px;
+    out.light.peak_y = py;
+    return out;
+}
+
+EnvStats measure(const Image& map, const std::vector<std::uint8_t>& mask) {
+    const int w = map.width, h = map.height;
+    const std::vector<float> y = luminance_of(map);
+    EnvStats s;
+    s.min_luminance = *std::min_element(y.begin(), y.end());
+    s.max_luminance = *std::max_element(y.begin(), y.end());
+    float min_positive = s.max_luminance;
+    for (const float v : y)
+        if (v > 0.0f) min_positive = std::min(min_positive, v);
+    s.dynamic_range_stops = s.max_luminance > 0.0f ? std::log2(s.max_luminance / min_positive) : 0.0f;
+
+    // Sky level: the 95th percentile by solid angle of Y outside the light's region.
+    std::vector<std::pair<float, double>> samples;
+    samples.reserve(y.size());
+    double total = 0.0;
+    for (int j = 0; j < h; ++j) {
+        const double om = texel_solid_angle(j, w, h);
+        for (int i = 0; i < w; ++i) {
+            const std::size_t k = std::size_t(j) * w + i;
+            if (mask[k]) continue;
+            samples.emplace_back(y[k], om);
+            total += om;
+        }
+    }
+    std::sort(samples.begin(), samples.end());
+    double acc = 0.0;
+    s.sky_level = samples.empty() ? s.max_luminance : samples.back().first;
+    for (const auto& [v, om] : samples) {
+        acc += om;
+        if (acc >= 0.95 * total) {
+            s.sky_level = v;
+            break;
+        }
+    }
+    return s;
+}
+
+} // namespace glance::detail

@@ -1,0 +1,77 @@
+// OpenEXR reading and writing through the OpenEXR 3 library (handles every compression,
+// DWAA/DWAB included, which the shared maps use).
+#include "formats.h"
+
+#include "glance/error.h"
+
+#include <OpenEXR/ImfChannelList.h>
+#include <OpenEXR/ImfFrameBuffer.h>
+#include <OpenEXR/ImfHeader.h>
+#include <OpenEXR/ImfInputFile.h>
+#include <OpenEXR/ImfOutputFile.h>
+
+#include <exception>
+#include <string>
+
+namespace glance::detail {
+
+namespace {
+std::string first_line(const char* what) {
+    std::string s(what);
+    if (const auto nl = s.find('\n'); nl != std::string::npos) s.resize(nl);
+    return s;
+}
+} // namespace
+
+Image load_exr(const std::string& path, const ImageLimits& limits) {
+    try {
+        Imf::InputFile file(path.c_str());
+        const Imath::Box2i dw = file.header().dataWindow();
+        const long long w = (long long)dw.max.x - dw.min.x + 1, h = (long long)dw.max.y - dw.min.y + 1;
+        check_image_size(path, w, h, limits);
+        const Imf::ChannelList& channels = file.header().channels();
+        const bool rgb = channels.findChannel("R") && channels.findChannel("G") && channels.findChannel("B");
+        const bool grey = channels.findChannel("Y") != nullptr;
+        if (!rgb && !grey) throw Error(path + ": EXR has neither R, G, B nor Y channels");
+        Image img(int(w), int(h), 3);
+        const std::size_t xs = sizeof(float) * 3, ys = xs * std::size_t(w);
+        Imf::FrameBuffer fb;
+        const char* names[3] = {"R", "G", "B"};
+        for (int c = 0; c < 3; ++c)
+            fb.insert(rgb ? names[c] : "Y",
+                      Imf::Slice::Make(Imf::FLOAT, img.pixels.data() + c, dw, xs, ys));
+        file.setFrameBuffer(fb);
+        file.readPixels(dw.min.y, dw.max.y);
+        return img;
+    } catch (const Error&) {
+        throw;
+    } catch (const std::exception& e) {
+        throw Error(path + ": cannot read EXR: " + first_line(e.what()));
+    }
+}
+
+void write_exr(const std::string& path, const Image& image, float scale) {
+    std::vector<float> data(image.pixels.size());
+    for (std::size_t i = 0; i < data.size(); ++i) {
+        const bool alpha = image.channels == 4 && i % 4 == 3;
+        data[i] = alpha ? image.pixels[i] : image.pixels[i] * scale;
+    }
+    AtomicFile file(path);
+    try {
+        Imf::Header header(image.width, image.height);
+        const char* names[4] = {"R", "G", "B", "A"};
+        for (int c = 0; c < image.channels; ++c) header.channels().insert(names[c], Imf::Channel(Imf::FLOAT));
+        Imf::OutputFile out(file.temp_path().c_str(), header);
+        Imf::FrameBuffer fb;
+        const std::size_t xs = sizeof(float) * image.channels, ys = xs * image.width;
+        for (int c = 0; c < image.channels; ++c)
+            fb.insert(names[c], Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(data.data() + c), xs, ys));
+        out.setFrameBuffer(fb);
+        out.writePixels(image.height);
+    } catch (const std::exception& e) {
+        throw Error(path + ": cannot write EXR: " + first_line(e.what()));
+    }
+    file.commit();
+}
+
+} // namespace glance::detail

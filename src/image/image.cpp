@@ -1,0 +1,120 @@
+#include "glance/image.h"
+
+#include "formats.h"
+#include "glance/error.h"
+
+#include <stb_image.h>
+#include <stb_image_write.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+
+namespace glance {
+
+void check_image_size(std::string_view what, std::int64_t width, std::int64_t height, const ImageLimits& limits) {
+    const auto size = std::to_string(width) + "x" + std::to_string(height);
+    if (width <= 0 || height <= 0) throw Error(std::string(what) + ": invalid image size " + size);
+    if (width > limits.max_side || height > limits.max_side)
+        throw Error(std::string(what) + ": image size " + size + " exceeds the limit of " +
+                    std::to_string(limits.max_side) + " pixels per side");
+    if (width * height > limits.max_pixels)
+        throw Error(std::string(what) + ": image size " + size + " exceeds the limit of " +
+                    std::to_string(limits.max_pixels) + " pixels");
+}
+
+Image::Image(int w, int h, int c) : width(w), height(h), channels(c), pixels(std::size_t(w) * h * c, 0.0f) {}
+
+namespace {
+
+std::string lower_extension(const std::string& path) {
+    std::string ext = std::filesystem::path(path).extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char ch) { return std::tolower(ch); });
+    return ext;
+}
+
+bool starts_with(const std::vector<unsigned char>& b, std::string_view magic) {
+    return b.size() >= magic.size() && std::memcmp(b.data(), magic.data(), magic.size()) == 0;
+}
+
+// PNG and JPEG through stb_image: 8-bit sRGB decoded to linear; alpha kept linear.
+Image decode_ldr(const std::string& path, const std::vector<unsigned char>& bytes, const ImageLimits& limits) {
+    if (bytes.size() > std::size_t(INT32_MAX)) throw Error(path + ": file too large");
+    int w = 0, h = 0, n = 0;
+    if (!stbi_info_from_memory(bytes.data(), int(bytes.size()), &w, &h, &n))
+        throw Error(path + ": corrupt image header (" + stbi_failure_reason() + ")");
+    check_image_size(path, w, h, limits);
+    const int channels = (n == 2 || n == 4) ? 4 : 3;
+    unsigned char* data = stbi_load_from_memory(bytes.data(), int(bytes.size()), &w, &h, &n, channels);
+    if (!data) throw Error(path + ": cannot decode image (" + stbi_failure_reason() + ")");
+    std::array<float, 256> lut{};
+    for (int i = 0; i < 256; ++i) lut[i] = srgb_to_linear(float(i) / 255.0f);
+    Image img(w, h, channels);
+    for (std::size_t i = 0; i < img.pixels.size(); ++i)
+        img.pixels[i] = (channels == 4 && i % 4 == 3) ? float(data[i]) / 255.0f : lut[data[i]];
+    stbi_image_free(data);
+    return img;
+}
+
+std::vector<unsigned char> encode_png(const Image& image, const WriteOptions& options) {
+    const float scale = std::exp2(options.exposure);
+    std::vector<unsigned char> rgba(image.pixels.size());
+    for (std::size_t i = 0; i < rgba.size(); ++i) {
+        const bool alpha = image.channels == 4 && i % 4 == 3;
+        const float v = alpha ? std::clamp(image.pixels[i], 0.0f, 1.0f)
+                              : linear_to_srgb(tone_map(image.pixels[i] * scale, options.tone_map));
+        rgba[i] = static_cast<unsigned char>(std::lround(v * 255.0f));
+    }
+    std::vector<unsigned char> out;
+    const auto sink = [](void* ctx, void* data, int size) {
+        auto* o = static_cast<std::vector<unsigned char>*>(ctx);
+        o->insert(o->end(), static_cast<unsigned char*>(data), static_cast<unsigned char*>(data) + size);
+    };
+    if (!stbi_write_png_to_func(sink, &out, image.width, image.height, image.channels, rgba.data(),
+                                image.width * image.channels))
+        throw Error("cannot encode PNG");
+    return out;
+}
+
+} // namespace
+
+Image load_image(const std::string& path, const ImageLimits& limits) {
+    const std::vector<unsigned char> bytes = detail::read_file(path);
+    if (bytes.empty()) throw Error(path + ": empty file");
+    if (starts_with(bytes, "#?")) return detail::decode_radiance_hdr(path, bytes, limits);
+    if (starts_with(bytes, "\x76\x2f\x31\x01")) return detail::load_exr(path, limits);
+    if (starts_with(bytes, "PF") || starts_with(bytes, "Pf")) return detail::decode_pfm(path, bytes, limits);
+    if (starts_with(bytes, "\x89PNG") || starts_with(bytes, "\xff\xd8")) return decode_ldr(path, bytes, limits);
+    throw Error(path + ": unknown image format (expected Radiance .hdr, OpenEXR, PFM, PNG or JPEG)");
+}
+
+ImageFormat format_from_path(const std::string& path) {
+    const std::string ext = lower_extension(path);
+    if (ext == ".png") return ImageFormat::Png;
+    if (ext == ".exr") return ImageFormat::Exr;
+    if (ext == ".hdr") return ImageFormat::Hdr;
+    if (ext == ".pfm") return ImageFormat::Pfm;
+    throw Error(path + ": unknown output type '" + ext + "' (valid: .png, .exr, .hdr, .pfm)");
+}
+
+void check_writable(const std::string& path) {
+    format_from_path(path);
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec)) throw Error(path + ": is a directory");
+    detail::AtomicFile probe(path); // creates and removes a temporary file beside the target
+}
+
+void write_image(const std::string& path, const Image& image, const WriteOptions& options) {
+    if (!std::isfinite(options.exposure)) throw Error("--exposure: must be a finite number");
+    const float scale = std::exp2(options.exposure);
+    switch (format_from_path(path)) {
+    case ImageFormat::Png: detail::write_file_atomic(path, encode_png(image, options)); break;
+    case ImageFormat::Exr: detail::write_exr(path, image, scale); break;
+    case ImageFormat::Hdr: detail::write_file_atomic(path, detail::encode_radiance_hdr(image, scale)); break;
+    case ImageFormat::Pfm: detail::write_file_atomic(path, detail::encode_pfm(image, scale)); break;
+    }
+}
+
+} // namespace glance

@@ -1,0 +1,41 @@
+#include "glance/error.h"
+#include "glance/image.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace glance {
+
+// IEC 61966-2-1 (sRGB) transfer functions.
+float srgb_to_linear(float v) {
+    return v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f);
+}
+float linear_to_srgb(float v) {
+    v = std::clamp(v, 0.0f, 1.0f);
+    return v <= 0.0031308f ? 12.92f * v : 1.055f * std::pow(v, 1.0f / 2.4f) - 0.055f;
+}
+
+float tone_map(float v, ToneMap op) {
+    if (!(v > 0.0f)) return 0.0f; // negatives and NaN
+    switch (op) {
+    case ToneMap::None: return std::min(v, 1.0f);
+    case ToneMap::Reinhard: return v / (1.0f + v); // Reinhard et al. 2002, Eq. 3, per channel
+    case ToneMap::Aces: {
+        // K. Narkowicz 2015, "ACES Filmic Tone Mapping Curve": a rational fit of the ACES RRT+ODT
+        // (sRGB, 1000 nits), applied per channel; 0.6 maps scene 0.18 near display 0.18 as in
+        // the ACES reference rather than the fit's brighter original exposure.
+        const float x = 0.6f * v;
+        return std::clamp(x * (2.51f * x + 0.03f) / (x * (2.43f * x + 0.59f) + 0.14f), 0.0f, 1.0f);
+    }
+    }
+    return 0.0f;
+}
+
+ToneMap parse_tone_map(std::string_view name) {
+    if (name == "none") return ToneMap::None;
+    if (name == "reinhard") return ToneMap::Reinhard;
+    if (name == "aces") return ToneMap::Aces;
+    throw Error("--tonemap: unknown tone map '" + std::string(name) + "' (valid: none, reinhard, aces)");
+}
+
+} // namespace glance

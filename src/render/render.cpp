@@ -1,0 +1,323 @@
+#include "glance/render.h"
+
+#include "glance/error.h"
+#include "glance/fresnel.h"
+
+#include <embree3/rtcore.h>
+#include <glm/glm.hpp>
+#include <tbb/blocked_range.h>
+#include <tbb/global_control.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <mutex>
+#include <numbers>
+#include <unistd.h>
+
+namespace glance {
+
+namespace {
+constexpr float kPi = std::numbers::pi_v<float>;
+constexpr int kTile = 16;
+
+float parse_unit_number(std::string_view text, std::string_view spec) {
+    float v = 0.0f;
+    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+    if (ec != std::errc() || end != text.data() + text.size() || !(v >= 0.0f && v <= 1.0f))
+        throw Error("--blend: '" + std::string(spec) + "': the value must be a number in [0, 1]");
+    return v;
+}
+} // namespace
+
+Blend parse_blend(std::string_view spec) {
+    const auto colon = spec.find(':');
+    const std::string_view name = spec.substr(0, colon);
+    const bool has_arg = colon != std::string_view::npos;
+    const std::string_view arg = has_arg ? spec.substr(colon + 1) : std::string_view{};
+    Blend b;
+    if (name == "constant" && has_arg) {
+        b.mode = BlendMode::Constant;
+        b.constant = parse_unit_number(arg, spec);
+    } else if (name == "exact" && !has_arg) {
+        b.mode = BlendMode::Exact;
+    } else if (name == "cook-torrance" && !has_arg) {
+        b.mode = BlendMode::CookTorrance;
+    } else if (name == "schlick" && !has_arg) {
+        b.mode = BlendMode::Schlick;
+    } else if (name == "schlick" && has_arg) {
+        b.mode = BlendMode::SchlickF90;
+        b.f90 = parse_unit_number(arg, spec);
+    } else {
+        throw Error("--blend: unknown blend '" + std::string(spec) +
+                    "' (valid: constant:K, exact, cook-torrance, schlick, schlick:F90)");
+    }
+    return b;
+}
+
+glm::vec3 blend_factor(const Blend& blend, const Material& m, float c) {
+    namespace fr = glance::fresnel;
+    const float eta = m.f0 ? fr::ior_from_f0(*m.f0) : m.ior;
+    const float f0 = m.f0 ? *m.f0 : fr::f0_from_ior(m.ior);
+    switch (blend.mode) {
+    case BlendMode::Constant: return glm::vec3(blend.constant);
+    case BlendMode::Exact: return glm::vec3(fr::dielectric(c, eta));
+    case BlendMode::CookTorrance: return glm::vec3(fr::cook_torrance(c, eta));
+    case BlendMode::Schlick: return glm::vec3(m.f0 ? fr::schlick(f0, c) : fr::schlick_dielectric(c, eta));
+    case BlendMode::SchlickF90: return glm::vec3(fr::schlick(f0, blend.f90, c));
+    }
+    return glm::vec3(0.0f);
+}
+
+void validate(const RenderSettings& s) {
+    check_image_size("--size", s.width, s.height);
+    // The float image, the 8-bit copy and the encoder's buffer: about 24 bytes a pixel.
+    const double need = double(s.width) * double(s.height) * 24.0;
+    const double have = double(sysconf(_SC_PHYS_PAGES)) * double(sysconf(_SC_PAGESIZE));
+    if (have > 0 && need > 0.75 * have)
+        throw Error("--size: " + std::to_string(s.width) + "x" + std::to_string(s.height) +
+                    " needs about " + std::to_string(int(need / (1 << 20))) + " MiB, more than this machine can give");
+    if (s.spp < 1 || s.spp > 4096) throw Error("--spp: must be between 1 and 4096");
+    s.camera.validate();
+    const auto in_unit = [](glm::vec3 v) {
+        return v.x >= 0.0f && v.x <= 1.0f && v.y >= 0.0f && v.y <= 1.0f && v.z >= 0.0f && v.z <= 1.0f;
+    };
+    if (!in_unit(s.material.diffuse)) throw Error("--diffuse: each component must be in [0, 1]");
+    if (!in_unit(s.material.specular)) throw Error("--specular: each component must be in [0, 1]");
+    if (!(s.material.shininess >= 0.0f && s.material.shininess <= 1e6f)) throw Error("--shininess: must be in [0, 1e6]");
+    if (!(s.material.ior > 0.0f && s.material.ior < 1e3f)) throw Error("--ior: must be a positive number below 1000");
+    if (s.material.f0 && !(*s.material.f0 >= 0.0f && *s.material.f0 < 1.0f)) throw Error("--f0: must be in [0, 1)");
+    if (s.threads < 0 || s.threads > 1024) throw Error("--threads: must be between 0 (all cores) and 1024");
+}
+
+glm::vec3 shade(const Environment& env, const RenderSettings& s, glm::vec3 n, glm::vec3 v, float light_visible) {
+    const Material& m = s.material;
+    const float c = std::clamp(glm::dot(n, v), 0.0f, 1.0f);
+    const glm::vec3 r = 2.0f * c * n - v;
+    const glm::vec3 f = blend_factor(s.blend, m, c);
+    glm::vec3 phong(0.0f);
+    if (m.diffuse != glm::vec3(0.0f) || m.specular != glm::vec3(0.0f)) {
+        const EnvLight& light = env.light();
+        const glm::vec3 l = light.direction;
+        const glm::vec3 i_l = light.irradiance * (light_visible / kPi);
+        const float nl = glm::dot(n, l);
+        phong = m.diffuse * (env.ambient_irradiance(n) / kPi + i_l * std::max(nl, 0.0f));
+        if (nl > 0.0f) {
+            const glm::vec3 h = glm::normalize(l + v);
+            phong += m.specular * i_l * std::pow(std::max(glm::dot(n, h), 0.0f), m.shininess);
+        }
+    }
+    return (glm::vec3(1.0f) - f) * phong + f * env.radiance(r);
+}
+
+namespace {
+
+struct EmbreeScene {
+    RTCDevice device = nullptr;
+    RTCScene scene = nullptr;
+    ~EmbreeScene() {
+        if (scene) rtcReleaseScene(scene);
+        if (device) rtcReleaseDevice(device);
+    }
+};
+
+void embree_error(void*, RTCError code, const char* what) {
+    // Reported as an exception by the caller through rtcGetDeviceError; nothing to do here but
+    // keep Embree from printing.
+    (void)code;
+    (void)what;
+}
+
+void check(RTCDevice device, const char* step) {
+    const RTCError e = rtcGetDeviceError(device);
+    if (e == RTC_ERROR_OUT_OF_MEMORY) throw Error(std::string("out of memory while ") + step);
+    if (e != RTC_ERROR_NONE) throw Error(std::string("Embree failed while ") + step + " (code " + std::to_string(int(e)) + ")");
+}
+
+std::unique_ptr<EmbreeScene> build(const Scene& scene) {
+    auto es = std::make_unique<EmbreeScene>();
+    es->device = rtcNewDevice(nullptr);
+    if (!es->device) throw Error("cannot create the Embree device");
+    rtcSetDeviceErrorFunction(es->device, embree_error, nullptr);
+    es->scene = rtcNewScene(es->device);
+    rtcSetSceneBuildQuality(es->scene, RTC_BUILD_QUALITY_HIGH);
+    unsigned id = 0;
+    for (const Mesh& mesh : scene.meshes) {
+        RTCGeometry g = rtcNewGeometry(es->device, RTC_GEOMETRY_TYPE_TRIANGLE);
+        // Embree's own buffers are padded for its SIMD loads; shared std::vector storage is not.
+        auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                                              3 * sizeof(float), mesh.positions.size()));
+        auto* t = static_cast<unsigned*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                                                 3 * sizeof(unsigned), mesh.triangle_count()));
+        check(es->device, "allocating mesh buffers");
+        std::copy_n(&mesh.positions[0].x, mesh.positions.size() * 3, v);
+        std::copy(mesh.indices.begin(), mesh.indices.end(), t);
+        rtcCommitGeometry(g);
+        rtcAttachGeometryByID(es->scene, g, id++);
+        rtcReleaseGeometry(g);
+    }
+    for (const Sphere& sphere : scene.spheres) {
+        RTCGeometry g = rtcNewGeometry(es->device, RTC_GEOMETRY_TYPE_SPHERE_POINT);
+        auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4,
+                                                              4 * sizeof(float), 1));
+        check(es->device, "allocating sphere buffers");
+        v[0] = sphere.center.x;
+        v[1] = sphere.center.y;
+        v[2] = sphere.center.z;
+        v[3] = sphere.radius;
+        rtcCommitGeometry(g);
+        rtcAttachGeometryByID(es->scene, g, id++);
+        rtcReleaseGeometry(g);
+    }
+    rtcCommitScene(es->scene);
+    check(es->device, "building the BVH");
+    return es;
+}
+
+// PCG-style integer hash (M. O'Neill, PCG, 2014; the "pcg_hash" variant of Jarzynski & Olano,
+// "Hash Functions for GPU Rendering", JCGT 2020): deterministic per pixel, independent of threads.
+std::uint32_t pcg_hash(std::uint32_t v) {
+    const std::uint32_t state = v * 747796405u + 2891336453u;
+    const std::uint32_t word = ((state >> ((state >> 28u) + 4u)) ^ state) * 277803737u;
+    return (word >> 22u) ^ word;
+}
+float to_unit(std::uint32_t x) { return float(x >> 8) * (1.0f / 16777216.0f); }
+
+// Sample k of n in the unit square: the centre for n = 1, a jittered grid when n is a square,
+// otherwise n-rooks (Latin hypercube: one sample in every row and every column of an n × n grid).
+glm::vec2 stratified(int k, int n, std::uint32_t seed, const std::vector<int>& perm) {
+    if (n == 1) return {0.5f, 0.5f};
+    const float jx = to_unit(pcg_hash(seed ^ (std::uint32_t(k) * 2u + 1u)));
+    const float jy = to_unit(pcg_hash(seed ^ (std::uint32_t(k) * 2u + 2u) * 0x9e3779b9u));
+    const int root = int(std::lround(std::sqrt(float(n))));
+    if (root * root == n) return {(float(k % root) + jx) / root, (float(k / root) + jy) / root};
+    return {(float(k) + jx) / n, (float(perm[k]) + jy) / n};
+}
+
+struct Hit {
+    bool hit = false;
+    glm::vec3 p{0.0f}, n{0.0f};
+};
+
+} // namespace
+
+Image render(const Scene& scene, const Environment& env, const RenderSettings& s) {
+    validate(s);
+    std::unique_ptr<tbb::global_control> threads;
+    if (s.threads > 0) threads = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, s.threads);
+    const auto es = build(scene);
+
+    const bool transparent = s.background.kind == Background::Kind::Transparent;
+    Image img(s.width, s.height, transparent ? 4 : 3);
+    const Camera& cam = s.camera;
+    const glm::vec3 w = glm::normalize(cam.position - cam.look_at);
+    const glm::vec3 u = glm::normalize(glm::cross(cam.up, w));
+    const glm::vec3 v = glm::cross(w, u);
+    const float tan_half = std::tan(0.5f * cam.fov_deg * kPi / 180.0f);
+    const float aspect = float(s.width) / float(s.height);
+    const float eps = 1e-4f * std::max(scene.bounds().radius(), 1e-3f);
+    const glm::vec3 light_dir = env.light().direction;
+
+    const auto trace = [&](glm::vec3 org, glm::vec3 dir) {
+        RTCIntersectContext ctx;
+        rtcInitIntersectContext(&ctx);
+        RTCRayHit rh{};
+        rh.ray.org_x = org.x, rh.ray.org_y = org.y, rh.ray.org_z = org.z;
+        rh.ray.dir_x = dir.x, rh.ray.dir_y = dir.y, rh.ray.dir_z = dir.z;
+        rh.ray.tnear = 0.0f;
+        rh.ray.tfar = std::numeric_limits<float>::infinity();
+        rh.ray.mask = ~0u;
+        rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+        rtcIntersect1(es->scene, &ctx, &rh);
+        Hit h;
+        if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return h;
+        h.hit = true;
+        h.p = org + rh.ray.tfar * dir;
+        if (rh.hit.geomID < scene.meshes.size()) {
+            const Mesh& m = scene.meshes[rh.hit.geomID];
+            const std::uint32_t* tri = &m.indices[std::size_t(rh.hit.primID) * 3];
+            const float b1 = rh.hit.u, b2 = rh.hit.v;
+            h.n = (1.0f - b1 - b2) * m.normals[tri[0]] + b1 * m.normals[tri[1]] + b2 * m.normals[tri[2]];
+        } else {
+            const Sphere& sp = scene.spheres[rh.hit.geomID - scene.meshes.size()];
+            h.n = h.p - sp.center; // exact: the analytic normal at the analytic hit
+        }
+        const float len = glm::length(h.n);
+        h.n = len > 0.0f ? h.n / len : -dir;
+        return h;
+    };
+    const auto occluded = [&](glm::vec3 org, glm::vec3 dir) {
+        RTCIntersectContext ctx;
+        rtcInitIntersectContext(&ctx);
+        RTCRay ray{};
+        ray.org_x = org.x, ray.org_y = org.y, ray.org_z = org.z;
+        ray.dir_x = dir.x, ray.dir_y = dir.y, ray.dir_z = dir.z;
+        ray.tnear = 0.0f;
+        ray.tfar = std::numeric_limits<float>::infinity();
+        ray.mask = ~0u;
+        rtcOccluded1(es->scene, &ctx, &ray);
+        return ray.tfar < 0.0f;
+    };
+
+    const int tiles_x = (s.width + kTile - 1) / kTile, tiles_y = (s.height + kTile - 1) / kTile;
+    const int total = tiles_x * tiles_y;
+    std::atomic<int> done{0};
+    std::atomic<bool> cancelled{false};
+    std::mutex progress_mutex;
+    tbb::parallel_for(tbb::blocked_range<int>(0, total, 1), [&](const tbb::blocked_range<int>& range) {
+        std::vector<int> perm(std::size_t(s.spp));
+        for (int tile = range.begin(); tile != range.end(); ++tile) {
+            if (s.cancel && s.cancel->load(std::memory_order_relaxed)) {
+                cancelled = true;
+                return;
+            }
+            const int x0 = (tile % tiles_x) * kTile, y0 = (tile / tiles_x) * kTile;
+            for (int py = y0; py < std::min(y0 + kTile, s.height); ++py)
+                for (int px = x0; px < std::min(x0 + kTile, s.width); ++px) {
+                    const std::uint32_t seed = pcg_hash(std::uint32_t(py) * 65599u + std::uint32_t(px));
+                    for (int k = 0; k < s.spp; ++k) perm[k] = k;
+                    for (int k = s.spp - 1; k > 0; --k) std::swap(perm[k], perm[pcg_hash(seed + std::uint32_t(k)) % std::uint32_t(k + 1)]);
+                    glm::vec3 sum(0.0f);
+                    float coverage = 0.0f;
+                    for (int k = 0; k < s.spp; ++k) {
+                        const glm::vec2 j = stratified(k, s.spp, seed, perm);
+                        const float sx = (2.0f * (float(px) + j.x) / float(s.width) - 1.0f) * tan_half * aspect;
+                        const float sy = (1.0f - 2.0f * (float(py) + j.y) / float(s.height)) * tan_half;
+                        const glm::vec3 dir = glm::normalize(sx * u + sy * v - w);
+                        const Hit h = trace(cam.position, dir);
+                        if (!h.hit) {
+                            if (s.background.kind == Background::Kind::Environment) sum += env.radiance(dir);
+                            else if (s.background.kind == Background::Kind::Colour) sum += s.background.colour;
+                            continue;
+                        }
+                        const glm::vec3 view = -dir;
+                        const glm::vec3 n = glm::dot(h.n, view) < 0.0f ? -h.n : h.n;
+                        float visible = 1.0f;
+                        if (s.shadows && glm::dot(n, light_dir) > 0.0f)
+                            visible = occluded(h.p + eps * n, light_dir) ? 0.0f : 1.0f;
+                        sum += shade(env, s, n, view, visible);
+                        coverage += 1.0f;
+                    }
+                    float* out = img.at(px, py);
+                    // With a transparent background colour is kept straight (not premultiplied).
+                    const float inv = 1.0f / (transparent && coverage > 0.0f ? coverage : float(s.spp));
+                    out[0] = sum.x * inv;
+                    out[1] = sum.y * inv;
+                    out[2] = sum.z * inv;
+                    if (transparent) out[3] = coverage / float(s.spp);
+                }
+            const int finished = ++done;
+            if (s.progress) {
+                const std::lock_guard lock(progress_mutex);
+                s.progress(finished, total);
+            }
+        }
+    });
+    if (cancelled || (s.cancel && s.cancel->load())) throw Error("render cancelled");
+    return img;
+}
+
+} // namespace glance

@@ -1,0 +1,129 @@
+#include "glance/scene.h"
+
+#include "glance/error.h"
+
+#include <glm/glm.hpp>
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <filesystem>
+#include <unordered_map>
+
+namespace glance {
+
+void Bounds::extend(glm::vec3 p) {
+    lo = glm::min(lo, p);
+    hi = glm::max(hi, p);
+}
+float Bounds::radius() const { return valid() ? 0.5f * glm::length(hi - lo) : 0.0f; }
+
+Bounds Scene::bounds() const {
+    Bounds b;
+    for (const Mesh& m : meshes)
+        for (const std::uint32_t i : m.indices) b.extend(m.positions[i]);
+    for (const Sphere& s : spheres) {
+        b.extend(s.center - glm::vec3(s.radius));
+        b.extend(s.center + glm::vec3(s.radius));
+    }
+    return b;
+}
+
+std::size_t Scene::triangle_count() const {
+    std::size_t n = 0;
+    for (const Mesh& m : meshes) n += m.triangle_count();
+    return n;
+}
+
+namespace {
+bool finite(glm::vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+
+struct PositionKey {
+    std::uint32_t x, y, z;
+    bool operator==(const PositionKey&) const = default;
+};
+struct PositionHash {
+    std::size_t operator()(const PositionKey& k) const {
+        return (std::size_t(k.x) * 73856093u) ^ (std::size_t(k.y) * 19349663u) ^ (std::size_t(k.z) * 83492791u);
+    }
+};
+PositionKey key_of(glm::vec3 p) {
+    p += glm::vec3(0.0f); // −0 and +0 weld together
+    return {std::bit_cast<std::uint32_t>(p.x), std::bit_cast<std::uint32_t>(p.y), std::bit_cast<std::uint32_t>(p.z)};
+}
+} // namespace
+
+long long remove_degenerate_triangles(Mesh& mesh) {
+    long long removed = 0;
+    std::size_t out = 0;
+    const std::size_t nv = mesh.positions.size();
+    for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+        const std::uint32_t a = mesh.indices[t], b = mesh.indices[t + 1], c = mesh.indices[t + 2];
+        bool ok = a < nv && b < nv && c < nv;
+        if (ok) {
+            const glm::vec3 pa = mesh.positions[a], pb = mesh.positions[b], pc = mesh.positions[c];
+            const glm::vec3 n = glm::cross(pb - pa, pc - pa);
+            ok = finite(pa) && finite(pb) && finite(pc) && glm::dot(n, n) > 0.0f && std::isfinite(glm::dot(n, n));
+        }
+        if (!ok) {
+            ++removed;
+            continue;
+        }
+        mesh.indices[out++] = a;
+        mesh.indices[out++] = b;
+        mesh.indices[out++] = c;
+    }
+    mesh.indices.resize(out);
+    return removed;
+}
+
+void compute_smooth_normals(Mesh& mesh, LoadReport& report) {
+    report.degenerate_triangles += remove_degenerate_triangles(mesh);
+    const std::size_t nv = mesh.positions.size();
+    std::unordered_map<PositionKey, std::uint32_t, PositionHash> first;
+    first.reserve(nv);
+    std::vector<std::uint32_t> weld(nv);
+    for (std::size_t i = 0; i < nv; ++i)
+        weld[i] = first.try_emplace(key_of(mesh.positions[i]), std::uint32_t(i)).first->second;
+    std::vector<glm::vec3> acc(nv, glm::vec3(0.0f));
+    for (std::size_t t = 0; t < mesh.indices.size(); t += 3) {
+        const std::uint32_t a = mesh.indices[t], b = mesh.indices[t + 1], c = mesh.indices[t + 2];
+        // The cross product's length is twice the area: area weighting comes for free.
+        const glm::vec3 n = glm::cross(mesh.positions[b] - mesh.positions[a], mesh.positions[c] - mesh.positions[a]);
+        acc[weld[a]] += n;
+        acc[weld[b]] += n;
+        acc[weld[c]] += n;
+    }
+    mesh.normals.resize(nv);
+    for (std::size_t i = 0; i < nv; ++i) {
+        const glm::vec3 n = acc[weld[i]];
+        const float len = glm::length(n);
+        mesh.normals[i] = len > 0.0f && std::isfinite(len) ? n / len : glm::vec3(0.0f, 1.0f, 0.0f);
+    }
+}
+
+bool is_builtin_model(const std::string& spec) { return spec == "sphere" || spec == "torus" || spec == "teapot"; }
+
+Scene load_scene(const std::string& spec) {
+    Scene scene;
+    if (spec == "sphere") {
+        scene.spheres.push_back(Sphere{});
+    } else if (spec == "torus") {
+        scene.meshes.push_back(make_torus());
+    } else if (spec == "teapot") {
+        scene.meshes.push_back(make_teapot());
+    } else {
+        std::string ext = std::filesystem::path(spec).extension().string();
+        std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char ch) { return std::tolower(ch); });
+        if (ext == ".obj") scene = load_obj(spec);
+        else if (ext == ".gltf" || ext == ".glb") scene = load_gltf(spec);
+        else
+            throw Error(spec + ": unknown model type '" + ext +
+                        "' (valid: .obj, .gltf, .glb, or a built-in: sphere, torus, teapot)");
+    }
+    if (scene.triangle_count() == 0 && scene.spheres.empty())
+        throw Error(spec + ": nothing to render (no valid triangles)");
+    return scene;
+}
+
+} // namespace glance

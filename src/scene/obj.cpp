@@ -1,0 +1,96 @@
+// Wavefront OBJ through tinyobjloader: every shape becomes a mesh; polygons are triangulated.
+#include "glance/error.h"
+#include "glance/scene.h"
+
+#include <tiny_obj_loader.h>
+
+#include <glm/glm.hpp>
+
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <utility>
+
+namespace glance {
+
+namespace {
+std::string first_line(const std::string& s) {
+    const auto nl = s.find_first_of("\r\n");
+    return nl == std::string::npos ? s : s.substr(0, nl);
+}
+} // namespace
+
+Scene load_obj(const std::string& path) {
+    if (!std::ifstream(path)) throw Error(path + ": cannot open");
+    tinyobj::ObjReaderConfig config;
+    config.triangulate = true;
+    config.vertex_color = false;
+    config.mtl_search_path = ""; // materials are not used; a missing .mtl is only a warning
+    tinyobj::ObjReader reader;
+    if (!reader.ParseFromFile(path, config)) {
+        const std::string why = first_line(reader.Error());
+        throw Error(path + ": cannot parse OBJ" + (why.empty() ? "" : ": " + why));
+    }
+    const tinyobj::attrib_t& attrib = reader.GetAttrib();
+    const long long nv = (long long)attrib.vertices.size() / 3, nn = (long long)attrib.normals.size() / 3;
+
+    Scene scene;
+    for (const tinyobj::shape_t& shape : reader.GetShapes()) {
+        Mesh mesh;
+        mesh.name = shape.name;
+        bool has_normals = true;
+        std::map<std::pair<int, int>, std::uint32_t> remap;
+        std::size_t offset = 0;
+        for (const unsigned char fv : shape.mesh.num_face_vertices) {
+            if (fv != 3) { // triangulation failed for this face: skip it, counted
+                offset += fv;
+                ++scene.report.degenerate_triangles;
+                continue;
+            }
+            for (int k = 0; k < 3; ++k) {
+                const tinyobj::index_t idx = shape.mesh.indices[offset + k];
+                if (idx.vertex_index < 0 || idx.vertex_index >= nv)
+                    throw Error(path + ": face refers to vertex " + std::to_string(idx.vertex_index + 1) +
+                                ", but the file has " + std::to_string(nv));
+                const bool normal_ok = idx.normal_index >= 0 && idx.normal_index < nn;
+                has_normals = has_normals && normal_ok;
+                const auto key = std::make_pair(idx.vertex_index, normal_ok ? idx.normal_index : -1);
+                auto [it, inserted] = remap.try_emplace(key, std::uint32_t(mesh.positions.size()));
+                if (inserted) {
+                    const float* v = &attrib.vertices[std::size_t(idx.vertex_index) * 3];
+                    mesh.positions.emplace_back(v[0], v[1], v[2]);
+                    if (normal_ok) {
+                        const float* n = &attrib.normals[std::size_t(idx.normal_index) * 3];
+                        mesh.normals.emplace_back(n[0], n[1], n[2]);
+                    } else {
+                        mesh.normals.emplace_back(0.0f);
+                    }
+                }
+                mesh.indices.push_back(it->second);
+            }
+            offset += 3;
+        }
+        if (mesh.indices.empty()) continue;
+        if (!has_normals) {
+            compute_smooth_normals(mesh, scene.report);
+        } else {
+            scene.report.degenerate_triangles += remove_degenerate_triangles(mesh);
+            for (glm::vec3& n : mesh.normals) {
+                const float len = glm::length(n);
+                if (len > 0.0f && std::isfinite(len)) {
+                    n /= len;
+                } else {
+                    has_normals = false;
+                }
+            }
+            if (!has_normals) { // some normal was unusable: recompute them all, counted
+                scene.report.repaired_normals += (long long)mesh.normals.size();
+                compute_smooth_normals(mesh, scene.report);
+            }
+        }
+        if (!mesh.indices.empty()) scene.meshes.push_back(std::move(mesh));
+    }
+    return scene;
+}
+
+} // namespace glance
