@@ -71,7 +71,8 @@ target_link_libraries(glance
           CLI11::CLI11 fmt::fmt PkgConfig::STB)
 
 add_executable(glance_cli app/main.cpp)
-set_target_properties(glance_cli PROPERTIES OUTPUT_NAME glance)
+set_target_properties(glance_cli PROPERTIES OUTPUT_NAME glance
+  INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 target_compile_options(glance_cli PRIVATE ${GLANCE_WARNINGS})
 target_link_libraries(glance_cli PRIVATE glance)
 

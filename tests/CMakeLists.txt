@@ -1,1 +1,36 @@
 find_package(GTest REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+include(GoogleTest)
+
+# Real maps and meshes live in ../shared/data beside the clone; tests that use them have
+# "SharedData" in their name and skip themselves when it is absent.
+get_filename_component(GLANCE_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data" ABSOLUTE)
+
+function(glance_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE glance GTest::gtest_main nlohmann_json::nlohmann_json)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_options(${name} PRIVATE ${GLANCE_WARNINGS})
+  target_compile_definitions(${name} PRIVATE
+    GLANCE_SHARED_DATA="${GLANCE_SHARED_DATA}"
+    GLANCE_EXE="$<TARGET_FILE:glance_cli>")
+  add_dependencies(${name} glance_cli)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endfunction()
+
+glance_test(test_fresnel fresnel/test_fresnel.cpp)
+glance_test(test_image image/test_image.cpp)
+glance_test(test_env env/test_env.cpp)
+glance_test(test_scene scene/test_scene.cpp)
+glance_test(test_render render/test_render.cpp render/test_analytic_sphere.cpp)
+glance_test(test_cli cli/test_parse.cpp cli/test_bad_input.cpp)
+
+# Installs into a scratch prefix and builds a small program against find_package(glance).
+add_test(NAME install.consumer_builds_against_installed_package
+  COMMAND ${CMAKE_COMMAND}
+    -DBUILD_DIR=${PROJECT_BINARY_DIR}
+    -DCONSUMER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/install/consumer
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install-check
+    -DGENERATOR=${CMAKE_GENERATOR}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.cmake)
+set_tests_properties(install.consumer_builds_against_installed_package PROPERTIES TIMEOUT 300)

@@ -2,10 +2,11 @@
 //
 // Rule (also in docs/ARCHITECTURE.md):
 //  1. Luminance Y = Rec. 709 weights of each texel; ω_j its exact solid angle.
-//  2. Blur: Yb = Σ w ω Y / Σ w ω over the 3 × 3 neighbourhood with binomial weights w = [1 2 1] ⊗
-//     [1 2 1] (wrapping in u, clamped in v). Weighting by ω makes the blur an average over solid
-//     angle, so texels squeezed near the poles do not count extra; one hot texel is diluted by
-//     about 4× while a light a few texels wide keeps its level.
+//  2. Blur: Yb = Σ w ω Y / Σ w ω over the 5 × 5 neighbourhood with binomial weights
+//     w = [1 4 6 4 1] ⊗ [1 4 6 4 1] (σ ≈ 1 texel; wrapping in u, clamped in v). Weighting by ω
+//     makes the blur an average over solid angle, so texels squeezed near the poles do not count
+//     extra. One hot texel is diluted about 7× (256/36), a light three texels wide keeps about
+//     two thirds of its level, so a lone texel must be ~5× brighter than the sun to win.
 //  3. The peak is the texel of largest Yb.
 //  4. The light's region: texels 8-connected to the peak whose own Y ≥ 5% of Yb(peak), within
 //     10° of the peak (a light, not a bright half of the sky).
@@ -24,6 +25,7 @@ namespace glance::detail {
 namespace {
 constexpr float kRegionThreshold = 0.05f; // of the blurred peak
 constexpr float kRegionRadiusDeg = 10.0f;
+constexpr double kBinomial[5] = {1, 4, 6, 4, 1};
 
 std::vector<float> luminance_of(const Image& map) {
     std::vector<float> y(std::size_t(map.width) * map.height);
@@ -48,11 +50,11 @@ LightRegion find_light(const Image& map) {
     for (int j = 0; j < h; ++j)
         for (int i = 0; i < w; ++i) {
             double num = 0.0, den = 0.0;
-            for (int dj = -1; dj <= 1; ++dj) {
+            for (int dj = -2; dj <= 2; ++dj) {
                 const int jj = std::clamp(j + dj, 0, h - 1);
-                for (int di = -1; di <= 1; ++di) {
-                    const int ii = (i + di + w) % w;
-                    const double wt = (2 - std::abs(di)) * (2 - std::abs(dj)) * omega[jj];
+                for (int di = -2; di <= 2; ++di) {
+                    const int ii = ((i + di) % w + w) % w;
+                    const double wt = kBinomial[di + 2] * kBinomial[dj + 2] * omega[jj];
                     num += wt * y[std::size_t(jj) * w + ii];
                     den += wt;
                 }

@@ -1,0 +1,226 @@
+// The glance program end to end: the default job, and every bad input it can meet, each of
+// which must give one "glance: error:" line naming the file or option, a non-zero exit, and no
+// output file. Under the sanitizer build these also prove there is no crash.
+#include "support.h"
+
+#include <glance/image.h>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+
+namespace {
+
+struct BadCase {
+    const char* name;
+    std::string args;    ///< after "render"; {d} is replaced by the scratch folder
+    const char* mention; ///< must appear in the message
+};
+
+void PrintTo(const BadCase& c, std::ostream* os) { *os << c.name; }
+
+std::string expand(std::string s, const std::string& dir) {
+    for (std::size_t p; (p = s.find("{d}")) != std::string::npos;) s.replace(p, 3, dir);
+    return s;
+}
+
+void prepare_bad_files(const test::ScratchDir& d) {
+    glance::Image img(32, 16, 3);
+    std::fill(img.pixels.begin(), img.pixels.end(), 1.0f);
+    glance::write_image(d / "good.hdr", img);
+    glance::write_image(d / "good.exr", img);
+    const std::string hdr = test::read_bytes(d / "good.hdr"), exr = test::read_bytes(d / "good.exr");
+    test::write_bytes(d / "cut.hdr", hdr.substr(0, hdr.size() - 100));
+    test::write_bytes(d / "cut.exr", exr.substr(0, exr.size() / 2));
+    test::write_bytes(d / "junk.exr", std::string("\x76\x2f\x31\x01", 4) + std::string(300, 'x'));
+    test::write_bytes(d / "junk.png", "\x89PNG\r\n\x1a\nnot really");
+    test::write_bytes(d / "junk.jpg", "\xff\xd8\xff\xe0 not really");
+    test::write_bytes(d / "empty.hdr", "");
+    test::write_bytes(d / "text.hdr", "plain text");
+    test::write_bytes(d / "huge.pfm", "PF\n50000 50000\n-1.0\n");
+    test::write_bytes(d / "range.obj", "v 0 0 0\nv 1 0 0\nf 1 2 3\n");
+    test::write_bytes(d / "empty.obj", "# no faces\nv 0 0 0\n");
+    test::write_bytes(d / "flat.obj", "v 0 0 0\nv 1 0 0\nv 2 0 0\nf 1 2 3\n");
+    test::write_bytes(d / "bad.gltf", "{\"asset\": ");
+    test::write_bytes(d / "bad.glb", "glTF\x02\0\0\0\xff\xff\xff\x7f");
+    test::write_bytes(d / "model.ply", "ply\n");
+}
+
+const BadCase kCases[] = {
+    // Loaders.
+    {"env_missing", "--env {d}/none.hdr", "none.hdr"},
+    {"env_truncated_hdr", "--env {d}/cut.hdr", "truncated"},
+    {"env_truncated_exr", "--env {d}/cut.exr", "cut.exr"},
+    {"env_corrupt_exr", "--env {d}/junk.exr", "junk.exr"},
+    {"env_corrupt_png", "--env {d}/junk.png", "junk.png"},
+    {"env_corrupt_jpg", "--env {d}/junk.jpg", "junk.jpg"},
+    {"env_empty", "--env {d}/empty.hdr", "empty"},
+    {"env_unknown_format", "--env {d}/text.hdr", "unknown image format"},
+    {"env_huge", "--env {d}/huge.pfm", "exceeds the limit"},
+    {"env_directory", "--env {d}", "directory"},
+    {"model_missing", "{d}/none.obj", "none.obj"},
+    {"model_index_out_of_range", "{d}/range.obj", "range.obj"},
+    {"model_no_faces", "{d}/empty.obj", "nothing to render"},
+    {"model_only_degenerate", "{d}/flat.obj", "nothing to render"},
+    {"model_bad_gltf", "{d}/bad.gltf", "bad.gltf"},
+    {"model_bad_glb", "{d}/bad.glb", "bad.glb"},
+    {"model_unknown_type", "{d}/model.ply", "unknown model type"},
+    // Options.
+    {"size_zero", "--size 0x10", "--size"},
+    {"size_garbage", "--size big", "--size"},
+    {"size_absurd", "--size 100000x100000", "--size"},
+    {"size_past_pixel_limit", "--size 30000x30000", "--size"},
+    {"spp_zero", "--spp 0", "--spp"},
+    {"spp_garbage", "--spp many", "--spp"},
+    {"fov_zero", "--fov 0", "--fov"},
+    {"fov_180", "--fov 180", "--fov"},
+    {"fov_nan", "--fov nan", "--fov"},
+    {"camera_pos_short", "--camera-pos 1,2", "--camera-pos"},
+    {"camera_pos_inf", "--camera-pos inf,0,0", "--camera-pos"},
+    {"look_at_is_camera", "--camera-pos 1,1,1 --look-at 1,1,1", "--look-at"},
+    {"up_zero", "--up 0,0,0", "--up"},
+    {"up_along_view", "--up 0,0,1", "--up"},
+    {"blend_unknown", "--blend fancy", "--blend"},
+    {"blend_constant_out_of_range", "--blend constant:2", "--blend"},
+    {"blend_f90_garbage", "--blend schlick:x", "--blend"},
+    {"ior_negative", "--ior -1", "--ior"},
+    {"ior_zero", "--ior 0", "--ior"},
+    {"f0_above_one", "--f0 1.5", "--f0"},
+    {"ior_and_f0", "--ior 1.5 --f0 0.04", "--f0"},
+    {"diffuse_out_of_range", "--diffuse 2,0,0", "--diffuse"},
+    {"specular_negative", "--specular -1,0,0", "--specular"},
+    {"shininess_negative", "--shininess -3", "--shininess"},
+    {"background_unknown", "--background sky", "--background"},
+    {"background_negative", "--background -1,0,0", "--background"},
+    {"exposure_inf", "--exposure inf", "--exposure"},
+    {"tonemap_unknown", "--tonemap filmic", "--tonemap"},
+    {"env_range_unknown", "--env-range 8bit", "--env-range"},
+    {"env_rotate_nan", "--env-rotate nan", "--env-rotate"},
+    {"threads_negative", "--threads -1", "--threads"},
+    {"unknown_option", "--shiny", "--shiny"},
+};
+
+class BadInput : public ::testing::TestWithParam<BadCase> {};
+
+} // namespace
+
+TEST_P(BadInput, OneLineErrorNonZeroExitNoOutput) {
+    test::ScratchDir d;
+    prepare_bad_files(d);
+    const BadCase& c = GetParam();
+    const auto r = test::run_glance("render " + expand(c.args, d.path.string()) + " --size 32x32 -o '" + d / "out.png" + "'" +
+                                        (std::string(c.args).find("--size") != std::string::npos ? "" : ""),
+                                    d.path.string());
+    EXPECT_NE(r.status, 0);
+    EXPECT_LT(r.status, 128) << "killed by a signal: " << r.err;
+    EXPECT_EQ(r.err.rfind("glance: error: ", 0), 0u) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_NE(r.err.find(c.mention), std::string::npos) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(d / "out.png"));
+    for (const auto& e : std::filesystem::directory_iterator(d.path))
+        EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << "temporary left: " << e.path();
+}
+
+INSTANTIATE_TEST_SUITE_P(Cli, BadInput, ::testing::ValuesIn(kCases),
+                         [](const auto& p) { return std::string(p.param.name); });
+
+TEST(CliBadInput, UnwritableOutputIsRefusedBeforeRendering) {
+    test::ScratchDir d;
+    for (const std::string& out : {d / "no/such/dir/out.png", d / "out.tiff", d.path.string()}) {
+        const auto r = test::run_glance("render sphere --size 8x8 --quiet -o '" + out + "'");
+        EXPECT_NE(r.status, 0) << out;
+        EXPECT_EQ(r.err.rfind("glance: error: ", 0), 0u) << r.err;
+    }
+    EXPECT_EQ(d.file_count(), 0u);
+}
+
+TEST(CliBadInput, InfoOnBadFiles) {
+    test::ScratchDir d;
+    prepare_bad_files(d);
+    for (const char* f : {"none.hdr", "cut.hdr", "junk.exr", "range.obj", "bad.gltf"}) {
+        const auto r = test::run_glance(std::string("info '") + (d / f) + "'");
+        EXPECT_EQ(r.status, 1) << f;
+        EXPECT_NE(r.err.find(f), std::string::npos) << r.err;
+    }
+}
+
+TEST(Cli, NoArgumentsRendersTheTeapotToGlancePng) {
+    test::ScratchDir d;
+    const auto r = test::run_glance("", d.path.string());
+    ASSERT_EQ(r.status, 0) << r.err;
+    const glance::Image img = glance::load_image(d / "glance.png");
+    EXPECT_EQ(img.width, 800);
+    EXPECT_EQ(img.height, 800);
+    EXPECT_EQ(d.file_count(), 1u);
+}
+
+TEST(Cli, RendersEveryOutputFormat) {
+    test::ScratchDir d;
+    for (const char* ext : {"png", "exr", "hdr", "pfm"}) {
+        const std::string out = d / (std::string("t.") + ext);
+        const auto r = test::run_glance("render torus --size 24x16 --spp 1 --quiet -o '" + out + "'");
+        ASSERT_EQ(r.status, 0) << r.err;
+        const glance::Image img = glance::load_image(out);
+        EXPECT_EQ(img.width, 24) << ext;
+        EXPECT_EQ(img.height, 16) << ext;
+    }
+}
+
+TEST(Cli, InfoJsonDescribesTheDefaultEnvironment) {
+    const auto r = test::run_glance("info default --json");
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["width"], 1024);
+    EXPECT_EQ(j["height"], 512);
+    EXPECT_GT(j["max_luminance"].get<double>(), 1e4);
+    EXPECT_GT(j["dynamic_range_stops"].get<double>(), 15);
+    EXPECT_EQ(j["brightest_direction"].size(), 3u);
+    EXPECT_EQ(j["light"]["colour"].size(), 3u);
+}
+
+TEST(Cli, InfoJsonDescribesAModel) {
+    const auto r = test::run_glance("info teapot --json");
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_GT(j["triangles"].get<int>(), 5000);
+}
+
+TEST(Cli, VersionAndHelp) {
+    const auto v = test::run_glance("--version");
+    EXPECT_EQ(v.status, 0);
+    EXPECT_NE(v.out.find("0.1.0"), std::string::npos);
+    const auto h = test::run_glance("render --help");
+    EXPECT_EQ(h.status, 0);
+    EXPECT_NE(h.out.find("--blend"), std::string::npos);
+}
+
+TEST(Cli, LdrAndHdrDifferAtTheSunsReflection) {
+    test::ScratchDir d;
+    for (const char* range : {"hdr", "ldr"}) {
+        const auto r = test::run_glance(std::string("render sphere --size 128x128 --spp 16 --quiet --env-range ") + range +
+                                        " -o '" + d / (std::string(range) + ".pfm") + "'");
+        ASSERT_EQ(r.status, 0) << r.err;
+    }
+    const glance::Image hdr = glance::load_image(d / "hdr.pfm"), ldr = glance::load_image(d / "ldr.pfm");
+    float max_hdr = 0, max_ldr = 0;
+    for (std::size_t i = 0; i < hdr.pixels.size(); ++i) {
+        max_hdr = std::max(max_hdr, hdr.pixels[i]);
+        max_ldr = std::max(max_ldr, ldr.pixels[i]);
+    }
+    EXPECT_GT(max_hdr, 50.0f * max_ldr) << "the HDR sun's reflection stays far above the sky";
+}
+
+TEST(CliSharedData, BunnyUnderEveryEnvironment) {
+    SKIP_WITHOUT_SHARED_DATA("mesh/bunny.obj");
+    test::ScratchDir d;
+    for (const char* env : {"city", "sunrise", "studio", "interior"}) {
+        const std::string out = d / (std::string(env) + ".pfm");
+        const auto r = test::run_glance("render '" + test::shared_data("mesh/bunny.obj") + "' --env '" +
+                                        test::shared_data(std::string("env/") + env + ".hdr") +
+                                        "' --blend schlick --ior 1.5 --size 64x64 --spp 1 --shadows --quiet -o '" + out + "'");
+        ASSERT_EQ(r.status, 0) << r.err;
+        const glance::Image img = glance::load_image(out);
+        for (float v : img.pixels) ASSERT_TRUE(std::isfinite(v) && v >= 0.0f) << env;
+    }
+}

@@ -1,0 +1,60 @@
+#include <glance/cli.h>
+#include <glance/error.h>
+
+#include <gtest/gtest.h>
+
+using namespace glance;
+using namespace glance::cli;
+
+TEST(Parse, Vectors) {
+    EXPECT_EQ(parse_vec3("1,-2.5,3e2", "--up"), glm::vec3(1.0f, -2.5f, 300.0f));
+    for (const char* bad : {"", "1,2", "1,2,3,4", "a,b,c", "1,,3", "nan,0,0", "inf,0,0", "1,2,3 "})
+        EXPECT_THROW(parse_vec3(bad, "--up"), Error) << bad;
+}
+
+TEST(Parse, Sizes) {
+    EXPECT_EQ(parse_size("800x600", "--size"), std::make_pair(800, 600));
+    for (const char* bad : {"", "800", "x600", "800x", "0x10", "-5x5", "10x10x10", "1e3x5", "99999999999x1"})
+        EXPECT_THROW(parse_size(bad, "--size"), Error) << bad;
+}
+
+TEST(Parse, Numbers) {
+    EXPECT_EQ(parse_number("+1.5", "--ior"), 1.5f);
+    EXPECT_EQ(parse_int("7", "--spp", 1, 10), 7);
+    for (const char* bad : {"", "abc", "1.5x", "nan", "inf", "-inf", "1e999"}) EXPECT_THROW(parse_number(bad, "--ior"), Error) << bad;
+    EXPECT_THROW(parse_int("11", "--spp", 1, 10), Error);
+    EXPECT_THROW(parse_int("2.5", "--spp", 1, 10), Error);
+}
+
+TEST(Parse, BlendSpecs) {
+    EXPECT_EQ(parse_blend("constant:0.1").constant, 0.1f);
+    EXPECT_EQ(parse_blend("exact").mode, BlendMode::Exact);
+    EXPECT_EQ(parse_blend("cook-torrance").mode, BlendMode::CookTorrance);
+    EXPECT_EQ(parse_blend("schlick").mode, BlendMode::Schlick);
+    const Blend b = parse_blend("schlick:0.8");
+    EXPECT_EQ(b.mode, BlendMode::SchlickF90);
+    EXPECT_EQ(b.f90, 0.8f);
+    for (const char* bad : {"", "foo", "constant", "constant:", "constant:2", "constant:-1", "schlick:x", "exact:1", "constant:nan"})
+        EXPECT_THROW(parse_blend(bad), Error) << bad;
+}
+
+TEST(Parse, BackgroundsAndRanges) {
+    EXPECT_EQ(parse_background("env").kind, Background::Kind::Environment);
+    EXPECT_EQ(parse_background("transparent").kind, Background::Kind::Transparent);
+    EXPECT_EQ(parse_background("0.1,0.2,0.3").colour, glm::vec3(0.1f, 0.2f, 0.3f));
+    for (const char* bad : {"", "sky", "1,2", "-1,0,0"}) EXPECT_THROW(parse_background(bad), Error) << bad;
+    EXPECT_EQ(parse_env_range("ldr"), EnvRange::Ldr);
+    EXPECT_THROW(parse_env_range("8bit"), Error);
+    EXPECT_THROW(parse_tone_map("filmic"), Error);
+}
+
+TEST(Parse, ErrorsAreOneLineAndNameTheOption) {
+    try {
+        parse_vec3("1,2", "--camera-pos");
+        FAIL();
+    } catch (const Error& e) {
+        const std::string m = e.what();
+        EXPECT_NE(m.find("--camera-pos"), std::string::npos);
+        EXPECT_EQ(m.find('\n'), std::string::npos);
+    }
+}
