@@ -32,5 +32,6 @@ add_test(NAME install.consumer_builds_against_installed_package
     -DCONSUMER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/install/consumer
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install-check
     -DGENERATOR=${CMAKE_GENERATOR}
+    "-DCONSUMER_FLAGS=$<$<BOOL:${GLANCE_SANITIZE}>:-fsanitize=address,undefined>"
     -P ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.cmake)
 set_tests_properties(install.consumer_builds_against_installed_package PROPERTIES TIMEOUT 300)

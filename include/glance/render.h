@@ -34,7 +34,7 @@ struct Blend {
 Blend parse_blend(std::string_view spec);
 
 struct Material {
-    glm::vec3 diffuse{0.55f, 0.12f, 0.08f};
+    glm::vec3 diffuse{0.30f, 0.05f, 0.035f};
     glm::vec3 specular{0.5f};
     float shininess = 80.0f;
     float ior = 1.5f;            ///< relative index eta = n_inside / n_outside

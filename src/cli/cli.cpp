@@ -81,7 +81,7 @@ void add_render_options(CLI::App& cmd, RenderArgs& a) {
     cmd.add_option("--blend", a.blend, "constant:K | exact | cook-torrance | schlick | schlick:F90")->capture_default_str();
     cmd.add_option("--ior", a.ior, "Relative index of refraction eta (default 1.5)");
     cmd.add_option("--f0", a.f0, "Reflectance at normal incidence, instead of --ior");
-    cmd.add_option("--diffuse", a.diffuse, "Blinn-Phong kd r,g,b (default 0.55,0.12,0.08)");
+    cmd.add_option("--diffuse", a.diffuse, "Blinn-Phong kd r,g,b (default 0.3,0.05,0.035)");
     cmd.add_option("--specular", a.specular, "Blinn-Phong ks r,g,b (default 0.5,0.5,0.5)");
     cmd.add_option("--shininess", a.shininess, "Blinn-Phong exponent (default 80)");
     cmd.add_flag("--shadows", a.shadows, "Cast a shadow ray toward the light");

@@ -1,0 +1,72 @@
+// Cost per element of each Fresnel form over an array of cosines (scalar float), with each
+// form's time printed as a ratio to Schlick measured in the same run.
+#include <glance/fresnel.h>
+
+#include <benchmark/benchmark.h>
+
+#include <cstdio>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace fr = glance::fresnel;
+
+namespace {
+constexpr int kN = 4096;
+
+std::vector<float> cosines() {
+    std::vector<float> c(kN);
+    for (int i = 0; i < kN; ++i) c[i] = float(i) / float(kN - 1);
+    return c;
+}
+
+template <class Fn> void run(benchmark::State& state, Fn fn) {
+    const std::vector<float> c = cosines();
+    std::vector<float> out(kN);
+    for (auto _ : state) {
+        for (int i = 0; i < kN; ++i) out[i] = fn(c[i]);
+        benchmark::DoNotOptimize(out.data());
+        benchmark::ClobberMemory();
+    }
+    state.SetItemsProcessed(state.iterations() * kN);
+}
+
+void Schlick(benchmark::State& s) { run(s, [](float c) { return fr::schlick(0.04f, c); }); }
+void SchlickDielectric(benchmark::State& s) { run(s, [](float c) { return fr::schlick_dielectric(c, 1.5f); }); }
+void Exact(benchmark::State& s) { run(s, [](float c) { return fr::dielectric(c, 1.5f); }); }
+void CookTorrance(benchmark::State& s) { run(s, [](float c) { return fr::cook_torrance(c, 1.5f); }); }
+void Conductor(benchmark::State& s) { run(s, [](float c) { return fr::conductor(c, 0.35f, 2.714f); }); }
+BENCHMARK(Schlick);
+BENCHMARK(SchlickDielectric);
+BENCHMARK(Exact);
+BENCHMARK(CookTorrance);
+BENCHMARK(Conductor);
+
+// Collects per-element times so the ratios to Schlick can be printed after the run.
+class RatioReporter : public benchmark::ConsoleReporter {
+  public:
+    void ReportRuns(const std::vector<Run>& runs) override {
+        for (const Run& r : runs)
+            if (r.run_type == Run::RT_Iteration) ns_[r.benchmark_name()] = r.GetAdjustedRealTime() / kN;
+        ConsoleReporter::ReportRuns(runs);
+    }
+    void Finalize() override {
+        ConsoleReporter::Finalize();
+        const auto base = ns_.find("Schlick");
+        if (base == ns_.end()) return;
+        std::printf("\nper element, ratio to Schlick (same run):\n");
+        for (const auto& [name, ns] : ns_) std::printf("  %-20s %7.3f ns  %5.2fx\n", name.c_str(), ns, ns / base->second);
+    }
+
+  private:
+    std::map<std::string, double> ns_;
+};
+} // namespace
+
+int main(int argc, char** argv) {
+    benchmark::Initialize(&argc, argv);
+    RatioReporter reporter;
+    benchmark::RunSpecifiedBenchmarks(&reporter);
+    benchmark::Shutdown();
+    return 0;
+}

@@ -1,0 +1,18 @@
+#!/usr/bin/env bash
+# Installs every Debian 12 package glance needs to build, test and benchmark.
+# Run as root, or as a user with sudo.
+set -euo pipefail
+packages=(
+  pkg-config
+  libembree-dev libtbb-dev          # ray casting, parallelism
+  libstb-dev libopenexr-dev         # PNG/JPEG/.hdr writing, EXR
+  libtinyobjloader-dev libtinygltf-dev nlohmann-json3-dev  # OBJ, glTF (and JSON in tests)
+  libglm-dev libcli11-dev libfmt-dev
+  libgtest-dev libbenchmark-dev
+)
+sudo=""
+if [ "$(id -u)" -ne 0 ]; then sudo="sudo"; fi
+export DEBIAN_FRONTEND=noninteractive
+$sudo apt-get update -qq
+$sudo apt-get install -y -qq --no-install-recommends "${packages[@]}" >/dev/null
+echo "glance: build dependencies installed"
