@@ -14,6 +14,7 @@ option(GLANCE_WERROR "Treat compiler warnings as errors" OFF)
 option(GLANCE_BUILD_TESTS "Build the test suite" ON)
 option(GLANCE_BUILD_BENCH "Build the benchmarks" ON)
 option(GLANCE_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(GLANCE_FUZZ "Build the libFuzzer harnesses (clang; implies ASan + UBSan)" OFF)
 
 include(GNUInstallDirs)
 
@@ -32,9 +33,14 @@ set(GLANCE_WARNINGS -Wall -Wextra -Wpedantic -Wshadow)
 if(GLANCE_WERROR)
   list(APPEND GLANCE_WARNINGS -Werror)
 endif()
-if(GLANCE_SANITIZE)
+if(GLANCE_SANITIZE OR GLANCE_FUZZ)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(GLANCE_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+  set(GLANCE_BUILD_TESTS OFF)
+  set(GLANCE_BUILD_BENCH OFF)
 endif()
 
 add_library(glance SHARED
@@ -67,8 +73,16 @@ target_compile_definitions(glance PUBLIC GLM_FORCE_XYZW_ONLY
 target_compile_options(glance PRIVATE ${GLANCE_WARNINGS})
 target_link_libraries(glance
   PUBLIC glm::glm
-  PRIVATE embree TBB::tbb OpenEXR::OpenEXR tinyobjloader::tinyobjloader TinyGLTF::TinyGLTF
-          CLI11::CLI11 fmt::fmt PkgConfig::STB)
+  PRIVATE embree TBB::tbb OpenEXR::OpenEXR CLI11::CLI11 fmt::fmt)
+if(GLANCE_FUZZ)
+  # Instrumented copies of the header-only parsers instead of Debian's shared builds.
+  find_package(nlohmann_json 3 REQUIRED)
+  target_sources(glance PRIVATE fuzz/third_party_impl.cpp)
+  target_include_directories(glance PRIVATE ${STB_INCLUDE_DIRS})
+  target_link_libraries(glance PRIVATE nlohmann_json::nlohmann_json)
+else()
+  target_link_libraries(glance PRIVATE tinyobjloader::tinyobjloader TinyGLTF::TinyGLTF PkgConfig::STB)
+endif()
 
 add_executable(glance_cli app/main.cpp)
 set_target_properties(glance_cli PROPERTIES OUTPUT_NAME glance
@@ -100,4 +114,7 @@ if(GLANCE_BUILD_TESTS)
 endif()
 if(GLANCE_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(GLANCE_FUZZ)
+  add_subdirectory(fuzz)
 endif()

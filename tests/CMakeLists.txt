@@ -23,7 +23,7 @@ glance_test(test_image image/test_image.cpp)
 glance_test(test_env env/test_env.cpp)
 glance_test(test_scene scene/test_scene.cpp)
 glance_test(test_render render/test_render.cpp render/test_analytic_sphere.cpp)
-glance_test(test_cli cli/test_parse.cpp cli/test_bad_input.cpp)
+glance_test(test_cli cli/test_parse.cpp cli/test_bad_input.cpp cli/test_interrupt.cpp)
 
 # Installs into a scratch prefix and builds a small program against find_package(glance).
 add_test(NAME install.consumer_builds_against_installed_package

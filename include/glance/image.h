@@ -44,6 +44,9 @@ struct Image {
 /// Throws glance::Error naming the file on anything it cannot read completely.
 Image load_image(const std::string& path, const ImageLimits& limits = {});
 
+/// The same from bytes already in memory; name is used in error messages.
+Image decode_image(const std::vector<unsigned char>& bytes, const std::string& name, const ImageLimits& limits = {});
+
 enum class ToneMap { None, Reinhard, Aces };
 
 /// Parses "none", "reinhard", "aces"; throws glance::Error otherwise.
@@ -64,6 +67,11 @@ void write_image(const std::string& path, const Image& image, const WriteOptions
 
 /// Throws glance::Error if a file cannot be created at path (checked before long work starts).
 void check_writable(const std::string& path);
+
+/// Installs SIGINT and SIGTERM handlers that remove the temporary file of a write in progress
+/// (if any) and end the process with status 128 + signal (130, 143). For programs; a library
+/// user who handles signals itself should not call it.
+void install_interrupt_cleanup();
 
 // Colour helpers shared by the loaders, writers and tone maps.
 float srgb_to_linear(float v);

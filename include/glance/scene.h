@@ -53,6 +53,10 @@ bool is_builtin_model(const std::string& spec);
 
 Scene load_obj(const std::string& path);
 Scene load_gltf(const std::string& path);
+/// The same from memory (name for messages). A .gltf's external buffers are looked up in base_dir;
+/// an empty base_dir allows only embedded (data:) buffers.
+Scene parse_obj(const std::string& text, const std::string& name);
+Scene parse_gltf(const std::vector<unsigned char>& bytes, const std::string& name, bool binary, const std::string& base_dir);
 Mesh make_torus(float major_radius = 1.0f, float minor_radius = 0.4f, int segments = 128, int sides = 64);
 Mesh make_teapot();
 

@@ -219,6 +219,7 @@ int run(int argc, char** argv) {
         fmt::print(stderr, "glance: error: {} (see glance --help)\n", e.what());
         return 2;
     }
+    install_interrupt_cleanup();
     try {
         if (*info_cmd) return do_info(info_path, info_json);
         return do_render(ra); // "glance" alone renders the defaults

@@ -2,7 +2,9 @@
 
 #include "glance/error.h"
 
+#include <atomic>
 #include <cerrno>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -15,6 +17,23 @@ namespace glance::detail {
 
 namespace {
 std::string errno_text() { return std::strerror(errno); }
+
+// The temporary file being written, for the signal handler: a fixed buffer, so the handler
+// touches nothing but async-signal-safe calls.
+char g_temp_path[4096];
+std::atomic<bool> g_temp_active{false};
+
+void register_temp(const std::string& path) {
+    if (path.size() >= sizeof g_temp_path) return;
+    std::memcpy(g_temp_path, path.c_str(), path.size() + 1);
+    g_temp_active.store(true);
+}
+void unregister_temp() { g_temp_active.store(false); }
+
+extern "C" void on_interrupt(int sig) {
+    if (g_temp_active.load()) unlink(g_temp_path);
+    _exit(128 + sig);
+}
 
 std::string temp_template(const std::string& target) {
     const std::filesystem::path p(target);
@@ -49,10 +68,12 @@ AtomicFile::AtomicFile(const std::string& target) : target_(target) {
     if (fd < 0) throw Error(target + ": cannot create a file there (" + errno_text() + ")");
     close(fd);
     temp_ = tmpl;
+    register_temp(temp_);
 }
 
 AtomicFile::~AtomicFile() {
     if (!committed_) std::remove(temp_.c_str());
+    unregister_temp();
 }
 
 void AtomicFile::commit() {
@@ -63,6 +84,14 @@ void AtomicFile::commit() {
     if (std::rename(temp_.c_str(), target_.c_str()) != 0)
         throw Error(target_ + ": cannot rename the finished file into place (" + errno_text() + ")");
     committed_ = true;
+}
+
+void install_signal_handlers() {
+    struct sigaction sa {};
+    sa.sa_handler = on_interrupt;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, nullptr);
+    sigaction(SIGTERM, &sa, nullptr);
 }
 
 void write_file_atomic(const std::string& path, const std::vector<unsigned char>& bytes) {
@@ -77,3 +106,5 @@ void write_file_atomic(const std::string& path, const std::vector<unsigned char>
 }
 
 } // namespace glance::detail
+
+void glance::install_interrupt_cleanup() { detail::install_signal_handlers(); }

@@ -10,12 +10,39 @@
 #include <OpenEXR/ImfInputFile.h>
 #include <OpenEXR/ImfOutputFile.h>
 
+#include <Iex.h>
+
+#include <cstdint>
+#include <cstring>
 #include <exception>
 #include <string>
 
 namespace glance::detail {
 
 namespace {
+// OpenEXR reads through this from the bytes already in memory; reading past the end throws, so a
+// header that claims more data than the file holds is refused without reading beyond it.
+class MemoryStream : public Imf::IStream {
+  public:
+    MemoryStream(const std::vector<unsigned char>& bytes, const std::string& name)
+        : Imf::IStream(name.c_str()), bytes_(bytes) {}
+    bool read(char c[], int n) override {
+        if (n < 0 || std::uint64_t(n) > bytes_.size() - pos_) throw Iex::InputExc("truncated file (read past the end)");
+        std::memcpy(c, bytes_.data() + pos_, std::size_t(n));
+        pos_ += std::uint64_t(n);
+        return pos_ < bytes_.size();
+    }
+    std::uint64_t tellg() override { return pos_; }
+    void seekg(std::uint64_t pos) override {
+        if (pos > bytes_.size()) throw Iex::InputExc("seek past the end of the file");
+        pos_ = pos;
+    }
+
+  private:
+    const std::vector<unsigned char>& bytes_;
+    std::uint64_t pos_ = 0;
+};
+
 std::string first_line(const char* what) {
     std::string s(what);
     if (const auto nl = s.find('\n'); nl != std::string::npos) s.resize(nl);
@@ -23,9 +50,10 @@ std::string first_line(const char* what) {
 }
 } // namespace
 
-Image load_exr(const std::string& path, const ImageLimits& limits) {
+Image decode_exr(const std::string& path, const std::vector<unsigned char>& bytes, const ImageLimits& limits) {
     try {
-        Imf::InputFile file(path.c_str());
+        MemoryStream stream(bytes, path);
+        Imf::InputFile file(stream);
         const Imath::Box2i dw = file.header().dataWindow();
         const long long w = (long long)dw.max.x - dw.min.x + 1, h = (long long)dw.max.y - dw.min.y + 1;
         check_image_size(path, w, h, limits);

@@ -14,6 +14,9 @@ std::vector<unsigned char> read_file(const std::string& path);
 /// Writes bytes to path through a temporary file in the same folder, renamed on success.
 void write_file_atomic(const std::string& path, const std::vector<unsigned char>& bytes);
 
+/// SIGINT/SIGTERM: remove the registered temporary file, exit 128 + signal.
+void install_signal_handlers();
+
 /// A temporary file beside target; removed in the destructor unless commit() renamed it.
 class AtomicFile {
   public:
@@ -36,7 +39,7 @@ std::vector<unsigned char> encode_radiance_hdr(const Image& image, float scale);
 Image decode_pfm(const std::string& path, const std::vector<unsigned char>& bytes, const ImageLimits& limits);
 std::vector<unsigned char> encode_pfm(const Image& image, float scale);
 
-Image load_exr(const std::string& path, const ImageLimits& limits);
+Image decode_exr(const std::string& path, const std::vector<unsigned char>& bytes, const ImageLimits& limits);
 void write_exr(const std::string& path, const Image& image, float scale);
 
 } // namespace glance::detail

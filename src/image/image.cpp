@@ -81,10 +81,13 @@ std::vector<unsigned char> encode_png(const Image& image, const WriteOptions& op
 } // namespace
 
 Image load_image(const std::string& path, const ImageLimits& limits) {
-    const std::vector<unsigned char> bytes = detail::read_file(path);
+    return decode_image(detail::read_file(path), path, limits);
+}
+
+Image decode_image(const std::vector<unsigned char>& bytes, const std::string& path, const ImageLimits& limits) {
     if (bytes.empty()) throw Error(path + ": empty file");
     if (starts_with(bytes, "#?")) return detail::decode_radiance_hdr(path, bytes, limits);
-    if (starts_with(bytes, "\x76\x2f\x31\x01")) return detail::load_exr(path, limits);
+    if (starts_with(bytes, "\x76\x2f\x31\x01")) return detail::decode_exr(path, bytes, limits);
     if (starts_with(bytes, "PF") || starts_with(bytes, "Pf")) return detail::decode_pfm(path, bytes, limits);
     if (starts_with(bytes, "\x89PNG") || starts_with(bytes, "\xff\xd8")) return decode_ldr(path, bytes, limits);
     throw Error(path + ": unknown image format (expected Radiance .hdr, OpenEXR, PFM, PNG or JPEG)");

@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 
 namespace glance {
@@ -177,6 +178,15 @@ class Reader {
     const tinygltf::Model& model_;
 };
 
+// With no base folder a glTF may use embedded buffers only: no file is touched.
+bool no_file_exists(const std::string&, void*) { return false; }
+std::string keep_path(const std::string& p, void*) { return p; }
+bool no_read(std::vector<unsigned char>*, std::string* err, const std::string& p, void*) {
+    if (err) *err += "external file '" + p + "' not allowed here";
+    return false;
+}
+bool no_write(std::string*, const std::string&, const std::vector<unsigned char>&, void*) { return false; }
+
 std::string first_line(const std::string& s) {
     std::string t = s;
     while (!t.empty() && (t.back() == '\n' || t.back() == '\r')) t.pop_back();
@@ -187,14 +197,27 @@ std::string first_line(const std::string& s) {
 } // namespace
 
 Scene load_gltf(const std::string& path) {
-    if (!std::ifstream(path)) throw Error(path + ": cannot open");
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw Error(path + ": cannot open");
+    const std::vector<unsigned char> bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    const std::filesystem::path p(path);
+    std::string ext = p.extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char ch) { return std::tolower(ch); });
+    const std::string dir = std::filesystem::absolute(p).parent_path().string();
+    return parse_gltf(bytes, path, ext == ".glb", dir);
+}
+
+Scene parse_gltf(const std::vector<unsigned char>& bytes, const std::string& path, bool binary, const std::string& base_dir) {
+    if (bytes.size() > std::size_t(UINT32_MAX)) throw Error(path + ": file larger than 4 GiB, refused");
     tinygltf::Model model;
     tinygltf::TinyGLTF loader;
     loader.SetImageLoader(skip_image, nullptr);
+    if (base_dir.empty()) loader.SetFsCallbacks({no_file_exists, keep_path, no_read, no_write, nullptr});
     std::string err, warn;
-    const bool binary = path.size() >= 4 && (path.substr(path.size() - 4) == ".glb" || path.substr(path.size() - 4) == ".GLB");
-    const bool ok = binary ? loader.LoadBinaryFromFile(&model, &err, &warn, path)
-                           : loader.LoadASCIIFromFile(&model, &err, &warn, path);
+    const auto size = static_cast<unsigned int>(bytes.size());
+    const bool ok = binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, bytes.data(), size, base_dir)
+                           : loader.LoadASCIIFromString(&model, &err, &warn, reinterpret_cast<const char*>(bytes.data()),
+                                                        size, base_dir);
     if (!ok) throw Error(path + ": cannot parse glTF" + (err.empty() ? "" : ": " + first_line(err)));
 
     Scene scene;

@@ -21,13 +21,18 @@ std::string first_line(const std::string& s) {
 } // namespace
 
 Scene load_obj(const std::string& path) {
-    if (!std::ifstream(path)) throw Error(path + ": cannot open");
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw Error(path + ": cannot open");
+    const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    return parse_obj(text, path);
+}
+
+Scene parse_obj(const std::string& text, const std::string& path) {
     tinyobj::ObjReaderConfig config;
     config.triangulate = true;
     config.vertex_color = false;
-    config.mtl_search_path = ""; // materials are not used; a missing .mtl is only a warning
     tinyobj::ObjReader reader;
-    if (!reader.ParseFromFile(path, config)) {
+    if (!reader.ParseFromString(text, "", config)) { // materials are not used
         const std::string why = first_line(reader.Error());
         throw Error(path + ": cannot parse OBJ" + (why.empty() ? "" : ": " + why));
     }
