@@ -28,6 +28,8 @@ find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)
+pkg_check_modules(TURBOJPEG REQUIRED IMPORTED_TARGET libturbojpeg)
 
 set(GLANCE_WARNINGS -Wall -Wextra -Wpedantic -Wshadow)
 if(GLANCE_WERROR)
@@ -47,6 +49,7 @@ add_library(glance SHARED
   src/image/image.cpp
   src/image/radiance_hdr.cpp
   src/image/pfm.cpp
+  src/image/ldr.cpp
   src/image/exr.cpp
   src/image/tonemap.cpp
   src/image/atomic_file.cpp
@@ -73,11 +76,11 @@ target_compile_definitions(glance PUBLIC GLM_FORCE_XYZW_ONLY
 target_compile_options(glance PRIVATE ${GLANCE_WARNINGS})
 target_link_libraries(glance
   PUBLIC glm::glm
-  PRIVATE embree TBB::tbb OpenEXR::OpenEXR CLI11::CLI11 fmt::fmt)
+  PRIVATE embree TBB::tbb OpenEXR::OpenEXR PkgConfig::PNG PkgConfig::TURBOJPEG CLI11::CLI11 fmt::fmt)
 if(GLANCE_FUZZ)
   # Instrumented copies of the header-only parsers instead of Debian's shared builds.
   find_package(nlohmann_json 3 REQUIRED)
-  target_sources(glance PRIVATE fuzz/third_party_impl.cpp)
+  target_sources(glance PRIVATE fuzz/third_party_impl.cpp fuzz/third_party_gltf.cpp)
   target_include_directories(glance PRIVATE ${STB_INCLUDE_DIRS})
   target_link_libraries(glance PRIVATE nlohmann_json::nlohmann_json)
 else()

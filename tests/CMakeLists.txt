@@ -13,6 +13,7 @@ function(glance_test name)
   target_compile_options(${name} PRIVATE ${GLANCE_WARNINGS})
   target_compile_definitions(${name} PRIVATE
     GLANCE_SHARED_DATA="${GLANCE_SHARED_DATA}"
+    GLANCE_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
     GLANCE_EXE="$<TARGET_FILE:glance_cli>")
   add_dependencies(${name} glance_cli)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

@@ -39,6 +39,8 @@ std::vector<unsigned char> encode_radiance_hdr(const Image& image, float scale);
 Image decode_pfm(const std::string& path, const std::vector<unsigned char>& bytes, const ImageLimits& limits);
 std::vector<unsigned char> encode_pfm(const Image& image, float scale);
 
+Image decode_png(const std::string& path, const std::vector<unsigned char>& bytes, const ImageLimits& limits);
+Image decode_jpeg(const std::string& path, const std::vector<unsigned char>& bytes, const ImageLimits& limits);
 Image decode_exr(const std::string& path, const std::vector<unsigned char>& bytes, const ImageLimits& limits);
 void write_exr(const std::string& path, const Image& image, float scale);
 

@@ -3,7 +3,6 @@
 #include "formats.h"
 #include "glance/error.h"
 
-#include <stb_image.h>
 #include <stb_image_write.h>
 
 #include <algorithm>
@@ -39,25 +38,6 @@ bool starts_with(const std::vector<unsigned char>& b, std::string_view magic) {
     return b.size() >= magic.size() && std::memcmp(b.data(), magic.data(), magic.size()) == 0;
 }
 
-// PNG and JPEG through stb_image: 8-bit sRGB decoded to linear; alpha kept linear.
-Image decode_ldr(const std::string& path, const std::vector<unsigned char>& bytes, const ImageLimits& limits) {
-    if (bytes.size() > std::size_t(INT32_MAX)) throw Error(path + ": file too large");
-    int w = 0, h = 0, n = 0;
-    if (!stbi_info_from_memory(bytes.data(), int(bytes.size()), &w, &h, &n))
-        throw Error(path + ": corrupt image header (" + stbi_failure_reason() + ")");
-    check_image_size(path, w, h, limits);
-    const int channels = (n == 2 || n == 4) ? 4 : 3;
-    unsigned char* data = stbi_load_from_memory(bytes.data(), int(bytes.size()), &w, &h, &n, channels);
-    if (!data) throw Error(path + ": cannot decode image (" + stbi_failure_reason() + ")");
-    std::array<float, 256> lut{};
-    for (int i = 0; i < 256; ++i) lut[i] = srgb_to_linear(float(i) / 255.0f);
-    Image img(w, h, channels);
-    for (std::size_t i = 0; i < img.pixels.size(); ++i)
-        img.pixels[i] = (channels == 4 && i % 4 == 3) ? float(data[i]) / 255.0f : lut[data[i]];
-    stbi_image_free(data);
-    return img;
-}
-
 std::vector<unsigned char> encode_png(const Image& image, const WriteOptions& options) {
     const float scale = std::exp2(options.exposure);
     std::vector<unsigned char> rgba(image.pixels.size());
@@ -89,7 +69,8 @@ Image decode_image(const std::vector<unsigned char>& bytes, const std::string& p
     if (starts_with(bytes, "#?")) return detail::decode_radiance_hdr(path, bytes, limits);
     if (starts_with(bytes, "\x76\x2f\x31\x01")) return detail::decode_exr(path, bytes, limits);
     if (starts_with(bytes, "PF") || starts_with(bytes, "Pf")) return detail::decode_pfm(path, bytes, limits);
-    if (starts_with(bytes, "\x89PNG") || starts_with(bytes, "\xff\xd8")) return decode_ldr(path, bytes, limits);
+    if (starts_with(bytes, "\x89PNG")) return detail::decode_png(path, bytes, limits);
+    if (starts_with(bytes, "\xff\xd8")) return detail::decode_jpeg(path, bytes, limits);
     throw Error(path + ": unknown image format (expected Radiance .hdr, OpenEXR, PFM, PNG or JPEG)");
 }
 

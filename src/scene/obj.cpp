@@ -7,6 +7,7 @@
 #include <glm/glm.hpp>
 
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <map>
 #include <utility>
@@ -14,6 +15,31 @@
 namespace glance {
 
 namespace {
+// glance reads positions, normals, faces and object/group names only. Every other statement
+// (texture coordinates, skin weights "vw", lines, points, materials, smoothing groups, free-form
+// curves) is dropped before tinyobjloader sees the text, so its parsers for features glance does
+// not use are never reached by hostile input (fuzzing found undefined behaviour in its "vw"
+// parser: a float converted to int out of range; tests/scene/regression/).
+std::string used_statements(const std::string& text) {
+    std::string out;
+    out.reserve(text.size());
+    std::size_t pos = 0;
+    while (pos < text.size()) {
+        std::size_t end = text.find('\n', pos);
+        if (end == std::string::npos) end = text.size();
+        std::size_t start = pos;
+        while (start < end && (text[start] == ' ' || text[start] == '\t')) ++start;
+        const auto is = [&](const char* kw) {
+            const std::size_t n = std::strlen(kw);
+            return end - start > n && text.compare(start, n, kw) == 0 && (text[start + n] == ' ' || text[start + n] == '\t');
+        };
+        if (is("v") || is("vn") || is("f") || is("o") || is("g")) out.append(text, start, end - start);
+        out.push_back('\n'); // keep line numbers
+        pos = end + 1;
+    }
+    return out;
+}
+
 std::string first_line(const std::string& s) {
     const auto nl = s.find_first_of("\r\n");
     return nl == std::string::npos ? s : s.substr(0, nl);
@@ -32,7 +58,7 @@ Scene parse_obj(const std::string& text, const std::string& path) {
     config.triangulate = true;
     config.vertex_color = false;
     tinyobj::ObjReader reader;
-    if (!reader.ParseFromString(text, "", config)) { // materials are not used
+    if (!reader.ParseFromString(used_statements(text), "", config)) {
         const std::string why = first_line(reader.Error());
         throw Error(path + ": cannot parse OBJ" + (why.empty() ? "" : ": " + why));
     }

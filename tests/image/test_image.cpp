@@ -215,3 +215,28 @@ TEST(ImageSharedData, CityHdrAndExrAgree) {
     }
     EXPECT_LT(diff / sum, 0.02) << "the same pixels, up to RGBE rounding";
 }
+
+TEST(ImageRegression, FuzzFindingsAreErrorsNotCrashes) {
+    // Inputs that once crashed a decoder (found by fuzz/); each must now load or fail cleanly.
+    int files = 0;
+    for (const auto& e : std::filesystem::directory_iterator(std::string(GLANCE_TEST_DIR) + "/image/regression")) {
+        ++files;
+        try {
+            const Image img = glance::load_image(e.path().string());
+            EXPECT_EQ(img.pixels.size(), std::size_t(img.width) * img.height * img.channels);
+        } catch (const glance::Error& err) {
+            EXPECT_NE(std::string(err.what()).find(e.path().filename().string()), std::string::npos);
+        }
+    }
+    EXPECT_GT(files, 0);
+}
+
+TEST(ImageBadInput, TruncatedJpegIsAnError) {
+    test::ScratchDir dir;
+    const std::string jpg = test::read_bytes(std::string(GLANCE_TEST_DIR) + "/../fuzz/corpus/image/tiny.jpg");
+    ASSERT_GT(jpg.size(), 100u);
+    test::write_bytes(dir / "whole.jpg", jpg);
+    EXPECT_EQ(glance::load_image(dir / "whole.jpg").width, 16);
+    test::write_bytes(dir / "cut.jpg", jpg.substr(0, jpg.size() * 2 / 3));
+    EXPECT_NE(error_of([&] { glance::load_image(dir / "cut.jpg"); }).find("JPEG"), std::string::npos);
+}

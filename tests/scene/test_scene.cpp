@@ -207,3 +207,25 @@ TEST(SceneSharedData, TeapotSeamsAreWeldedAndBunnyLoads) {
     const glance::Scene bunny = glance::load_scene(test::shared_data("mesh/bunny.obj"));
     EXPECT_EQ(bunny.triangle_count(), 69666u);
 }
+
+TEST(SceneRegression, FuzzFindingsAreErrorsNotCrashes) {
+    // Inputs that once triggered undefined behaviour in a parser (found by fuzz/).
+    int files = 0;
+    for (const auto& e : std::filesystem::directory_iterator(std::string(GLANCE_TEST_DIR) + "/scene/regression")) {
+        ++files;
+        try {
+            const glance::Scene s = glance::load_scene(e.path().string());
+            EXPECT_GT(s.triangle_count() + s.spheres.size(), 0u);
+        } catch (const glance::Error& err) {
+            EXPECT_NE(std::string(err.what()).find(e.path().filename().string()), std::string::npos);
+        }
+    }
+    EXPECT_GT(files, 0);
+}
+
+TEST(Obj, StatementsGlanceDoesNotUseAreIgnored) {
+    test::ScratchDir dir;
+    test::write_bytes(dir / "t.obj", "mtllib none.mtl\nvw 0 99999999999999999999 1\nvt 0 0\nv 0 0 0\nv 1 0 0\nv 0 1 0\n"
+                                     "usemtl x\ns 1\nl 1 2\nf 1/1 2/1 3/1\n");
+    EXPECT_EQ(glance::load_scene(dir / "t.obj").triangle_count(), 1u);
+}

@@ -1,0 +1,13 @@
+#!/usr/bin/env bash
+# Runs one libFuzzer harness over its committed seed corpus for a time budget.
+#   fuzz/run.sh BUILD_DIR NAME SECONDS [WORK_DIR]
+# NAME is image, obj, gltf or cli_values. New inputs go to WORK_DIR/NAME (default: a temp
+# folder), crashes to WORK_DIR/artifacts/. Exits non-zero on any finding.
+set -euo pipefail
+build=$1 name=$2 seconds=$3
+work=${4:-$(mktemp -d)}
+here=$(cd "$(dirname "$0")" && pwd)
+mkdir -p "$work/$name" "$work/artifacts"
+exec "$build/fuzz/fuzz_$name" "$work/$name" "$here/corpus/$name" \
+  -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
+  -artifact_prefix="$work/artifacts/$name-" -print_final_stats=1
