@@ -46,6 +46,7 @@ if(GLANCE_FUZZ)
 endif()
 
 add_library(glance SHARED
+  src/fresnel/materials.cpp
   src/image/image.cpp
   src/image/radiance_hdr.cpp
   src/image/pfm.cpp
@@ -63,8 +64,12 @@ add_library(glance SHARED
   src/scene/builtin.cpp
   src/scene/camera.cpp
   src/render/render.cpp
+  src/plot/canvas.cpp
   src/cli/parse.cpp
   src/cli/cli.cpp
+  src/cli/render_command.cpp
+  src/cli/fresnel_command.cpp
+  src/cli/plot_command.cpp
 )
 add_library(glance::glance ALIAS glance)
 set_target_properties(glance PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})

@@ -65,6 +65,9 @@ ImageFormat format_from_path(const std::string& path);
 /// Writes atomically (temporary file, then rename). Throws glance::Error on failure.
 void write_image(const std::string& path, const Image& image, const WriteOptions& options = {});
 
+/// Writes a text file atomically (temporary file, then rename). Throws glance::Error on failure.
+void write_text_atomic(const std::string& path, std::string_view text);
+
 /// Throws glance::Error if a file cannot be created at path (checked before long work starts).
 void check_writable(const std::string& path);
 

@@ -83,8 +83,11 @@ ImageFormat format_from_path(const std::string& path) {
     throw Error(path + ": unknown output type '" + ext + "' (valid: .png, .exr, .hdr, .pfm)");
 }
 
+void write_text_atomic(const std::string& path, std::string_view text) {
+    detail::write_file_atomic(path, std::vector<unsigned char>(text.begin(), text.end()));
+}
+
 void check_writable(const std::string& path) {
-    format_from_path(path);
     std::error_code ec;
     if (std::filesystem::is_directory(path, ec)) throw Error(path + ": is a directory");
     detail::AtomicFile probe(path); // creates and removes a temporary file beside the target

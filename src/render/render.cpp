@@ -2,6 +2,7 @@
 
 #include "glance/error.h"
 #include "glance/fresnel.h"
+#include "glance/materials.h"
 
 #include <embree3/rtcore.h>
 #include <glm/glm.hpp>
@@ -19,6 +20,18 @@
 #include <unistd.h>
 
 namespace glance {
+
+struct SceneAccel::Impl {
+    RTCDevice device = nullptr;
+    RTCScene scene = nullptr;
+    Impl() = default;
+    Impl(const Impl&) = delete;
+    Impl& operator=(const Impl&) = delete;
+    ~Impl() {
+        if (scene) rtcReleaseScene(scene);
+        if (device) rtcReleaseDevice(device);
+    }
+};
 
 namespace {
 constexpr float kPi = std::numbers::pi_v<float>;
@@ -58,8 +71,34 @@ Blend parse_blend(std::string_view spec) {
     return b;
 }
 
+void apply_named_material(Material& material, std::string_view name) {
+    const OpticalMaterial& m = find_material(name);
+    if (m.conductor) {
+        material.conductor = ConductorIndex{m.eta, m.k};
+    } else {
+        material.ior = m.ior;
+        material.conductor.reset();
+    }
+    material.f0.reset();
+}
+
 glm::vec3 blend_factor(const Blend& blend, const Material& m, float c) {
     namespace fr = glance::fresnel;
+    if (m.conductor) {
+        const ConductorIndex& ci = *m.conductor;
+        glm::vec3 f;
+        for (int i = 0; i < 3; ++i) {
+            const float f0 = fr::conductor_f0(ci.eta[i], ci.k[i]);
+            switch (blend.mode) {
+            case BlendMode::Constant: f[i] = blend.constant; break;
+            case BlendMode::Exact:
+            case BlendMode::CookTorrance: f[i] = fr::conductor(c, ci.eta[i], ci.k[i]); break; // validate() refuses CT
+            case BlendMode::Schlick: f[i] = fr::schlick(f0, c); break;
+            case BlendMode::SchlickF90: f[i] = fr::schlick(f0, blend.f90, c); break;
+            }
+        }
+        return f;
+    }
     const float eta = m.f0 ? fr::ior_from_f0(*m.f0) : m.ior;
     const float f0 = m.f0 ? *m.f0 : fr::f0_from_ior(m.ior);
     switch (blend.mode) {
@@ -91,6 +130,8 @@ void validate(const RenderSettings& s) {
     if (!(s.material.ior > 0.0f && s.material.ior < 1e3f)) throw Error("--ior: must be a positive number below 1000");
     if (s.material.f0 && !(*s.material.f0 >= 0.0f && *s.material.f0 < 1.0f)) throw Error("--f0: must be in [0, 1)");
     if (s.threads < 0 || s.threads > 1024) throw Error("--threads: must be between 0 (all cores) and 1024");
+    if (s.material.conductor && s.blend.mode == BlendMode::CookTorrance)
+        throw Error("--blend cook-torrance: the closed form is for dielectrics; use exact or schlick for a conductor");
 }
 
 glm::vec3 shade(const Environment& env, const RenderSettings& s, glm::vec3 n, glm::vec3 v, float light_visible) {
@@ -115,14 +156,6 @@ glm::vec3 shade(const Environment& env, const RenderSettings& s, glm::vec3 n, gl
 
 namespace {
 
-struct EmbreeScene {
-    RTCDevice device = nullptr;
-    RTCScene scene = nullptr;
-    ~EmbreeScene() {
-        if (scene) rtcReleaseScene(scene);
-        if (device) rtcReleaseDevice(device);
-    }
-};
 
 void embree_error(void*, RTCError code, const char* what) {
     // Reported as an exception by the caller through rtcGetDeviceError; nothing to do here but
@@ -137,8 +170,7 @@ void check(RTCDevice device, const char* step) {
     if (e != RTC_ERROR_NONE) throw Error(std::string("Embree failed while ") + step + " (code " + std::to_string(int(e)) + ")");
 }
 
-std::unique_ptr<EmbreeScene> build(const Scene& scene) {
-    auto es = std::make_unique<EmbreeScene>();
+void build(const Scene& scene, SceneAccel::Impl* es) {
     es->device = rtcNewDevice(nullptr);
     if (!es->device) throw Error("cannot create the Embree device");
     rtcSetDeviceErrorFunction(es->device, embree_error, nullptr);
@@ -174,7 +206,6 @@ std::unique_ptr<EmbreeScene> build(const Scene& scene) {
     }
     rtcCommitScene(es->scene);
     check(es->device, "building the BVH");
-    return es;
 }
 
 // PCG-style integer hash (M. O'Neill, PCG, 2014; the "pcg_hash" variant of Jarzynski & Olano,
@@ -197,6 +228,14 @@ glm::vec2 stratified(int k, int n, std::uint32_t seed, const std::vector<int>& p
     return {(float(k) + jx) / n, (float(perm[k]) + jy) / n};
 }
 
+glm::vec3 aov_value(const RenderSettings& s, float c) {
+    if (s.aov == Aov::Fresnel) return blend_factor(s.blend, s.material, c);
+    Blend schlick, exact;
+    schlick.mode = BlendMode::Schlick;
+    exact.mode = BlendMode::Exact;
+    return glm::abs(blend_factor(schlick, s.material, c) - blend_factor(exact, s.material, c));
+}
+
 struct Hit {
     bool hit = false;
     glm::vec3 p{0.0f}, n{0.0f};
@@ -204,11 +243,22 @@ struct Hit {
 
 } // namespace
 
+SceneAccel::SceneAccel(const Scene& scene) : scene_(scene), impl_(std::make_unique<Impl>()) { build(scene, impl_.get()); }
+SceneAccel::~SceneAccel() = default;
+SceneAccel::SceneAccel(SceneAccel&&) noexcept = default;
+
 Image render(const Scene& scene, const Environment& env, const RenderSettings& s) {
+    validate(s);
+    const SceneAccel accel(scene);
+    return render(accel, env, s);
+}
+
+Image render(const SceneAccel& accel, const Environment& env, const RenderSettings& s) {
     validate(s);
     std::unique_ptr<tbb::global_control> threads;
     if (s.threads > 0) threads = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, s.threads);
-    const auto es = build(scene);
+    const Scene& scene = accel.scene();
+    const SceneAccel::Impl* es = &accel.impl();
 
     const bool transparent = s.background.kind == Background::Kind::Transparent;
     Image img(s.width, s.height, transparent ? 4 : 3);
@@ -289,12 +339,18 @@ Image render(const Scene& scene, const Environment& env, const RenderSettings& s
                         const glm::vec3 dir = glm::normalize(sx * u + sy * v - w);
                         const Hit h = trace(cam.position, dir);
                         if (!h.hit) {
+                            if (s.aov != Aov::Shaded) continue;
                             if (s.background.kind == Background::Kind::Environment) sum += env.radiance(dir);
                             else if (s.background.kind == Background::Kind::Colour) sum += s.background.colour;
                             continue;
                         }
                         const glm::vec3 view = -dir;
                         const glm::vec3 n = glm::dot(h.n, view) < 0.0f ? -h.n : h.n;
+                        if (s.aov != Aov::Shaded) {
+                            sum += aov_value(s, std::clamp(glm::dot(n, view), 0.0f, 1.0f));
+                            coverage += 1.0f;
+                            continue;
+                        }
                         float visible = 1.0f;
                         if (s.shadows && glm::dot(n, light_dir) > 0.0f)
                             visible = occluded(h.p + eps * n, light_dir) ? 0.0f : 1.0f;

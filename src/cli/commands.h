@@ -1,0 +1,107 @@
+// Internal to the cli module: the commands behind glance::cli::run.
+#pragma once
+
+#include "glance/cli.h"
+#include "glance/env.h"
+#include "glance/image.h"
+#include "glance/render.h"
+#include "glance/scene.h"
+
+#include <CLI/CLI.hpp>
+#include <fmt/core.h>
+
+#include <cstdio>
+#include <unistd.h>
+
+#include <optional>
+#include <string>
+
+namespace glance::cli {
+
+struct RenderArgs {
+    std::string model = "teapot";
+    std::string env = "default";
+    std::string env_range = "hdr";
+    std::string env_rotate = "0";
+    std::string output = "glance.png";
+    std::string size = "800x800";
+    std::string spp = "4";
+    std::string fov = "40";
+    std::optional<std::string> camera_pos, look_at;
+    std::string up = "0,1,0";
+    std::string blend = "schlick";
+    std::optional<std::string> ior, f0;
+    std::optional<std::string> diffuse, specular, shininess;
+    std::optional<std::string> material;
+    bool shadows = false;
+    std::string background = "env";
+    std::string exposure = "0";
+    std::optional<std::string> tonemap;
+    std::string threads = "0";
+    bool quiet = false;
+};
+
+
+/// Everything a render needs that comes from the options, parsed and checked before any file
+/// is read.
+struct RenderJob {
+    RenderSettings settings;
+    WriteOptions output;
+    EnvRange range = EnvRange::Hdr;
+    float env_rotate = 0.0f;
+    std::optional<glm::vec3> camera_pos, look_at;
+};
+
+/// Adds the options shared by render and compare; compare sets its own blend and range.
+void add_render_options(CLI::App& cmd, RenderArgs& args, bool blend_and_range);
+RenderJob parse_render_args(const RenderArgs& args);
+/// The default camera framing the scene, then the user's placement.
+void place_camera(RenderJob& job, const Scene& scene);
+void warn(bool quiet, const std::string& message);
+void report_loading(const RenderArgs& args, const Scene& scene, const Environment& env);
+
+// A one-line progress bar, redrawn in place; only on a terminal.
+class Progress {
+  public:
+    explicit Progress(bool enabled) : enabled_(enabled && isatty(fileno(stderr))) {}
+    void operator()(int done, int total) {
+        if (!enabled_) return;
+        const int percent = total > 0 ? done * 100 / total : 100;
+        if (percent == last_) return;
+        last_ = percent;
+        const int filled = percent * 30 / 100;
+        fmt::print(stderr, "\rrendering [{}{}] {:3d}%", std::string(filled, '#'), std::string(30 - filled, '.'), percent);
+        if (done == total) fmt::print(stderr, "\n");
+        std::fflush(stderr);
+    }
+
+  private:
+    bool enabled_;
+    int last_ = -1;
+};
+
+
+int do_render(const RenderArgs& args);
+int do_compare(const RenderArgs& args, const std::string& panels);
+int do_info(const std::string& path, bool json);
+
+struct FresnelArgs {
+    std::string model = "exact";
+    std::optional<std::string> ior, f0, f90, k, material, angles, steps;
+    std::string format = "table";
+    std::optional<std::string> output;
+    bool schlick_error = false;
+};
+int do_fresnel(const FresnelArgs& args);
+
+struct PlotArgs {
+    std::string output = "fresnel.svg";
+    std::string iors = "1.33,1.5,2.42";
+    std::string models = "exact,schlick";
+    std::optional<std::string> materials;
+};
+int do_plot(const PlotArgs& args);
+
+std::string json_string(std::string_view s);
+
+} // namespace glance::cli

@@ -1,0 +1,283 @@
+// glance render, glance compare and glance info.
+#include "commands.h"
+
+#include "glance/canvas.h"
+#include "glance/error.h"
+#include "glance/fresnel.h"
+#include "glance/materials.h"
+
+#include <fmt/core.h>
+#include <glm/glm.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+#include <unistd.h>
+
+namespace glance::cli {
+
+void warn(bool quiet, const std::string& message) {
+    if (!quiet) fmt::print(stderr, "glance: warning: {}\n", message);
+}
+
+void add_render_options(CLI::App& cmd, RenderArgs& a, bool blend_and_range) {
+    cmd.add_option("model", a.model, "Model: .obj, .gltf, .glb, or built-in sphere|torus|teapot")->capture_default_str();
+    cmd.add_option("--env", a.env, "Environment map (.hdr .exr .pfm .png .jpg) or 'default'")->capture_default_str();
+    if (blend_and_range)
+        cmd.add_option("--env-range", a.env_range, "hdr (full range) or ldr (8-bit, the note's image c)")->capture_default_str();
+    cmd.add_option("--env-rotate", a.env_rotate, "Turn the environment about +Y, degrees")->capture_default_str();
+    cmd.add_option("-o,--output", a.output, blend_and_range ? "Output image: .png .exr .hdr .pfm" : "Output sheet (.png)")
+        ->capture_default_str();
+    cmd.add_option("--size", a.size, blend_and_range ? "Image size WIDTHxHEIGHT" : "Size of each panel WIDTHxHEIGHT")
+        ->capture_default_str();
+    cmd.add_option("--spp", a.spp, "Stratified samples per pixel (1 = pixel centre)")->capture_default_str();
+    cmd.add_option("--fov", a.fov, "Vertical field of view, degrees")->capture_default_str();
+    cmd.add_option("--camera-pos", a.camera_pos, "Camera position x,y,z (default: on +Z, framing the model)");
+    cmd.add_option("--look-at", a.look_at, "Point the camera looks at x,y,z (default: the model's centre)");
+    cmd.add_option("--up", a.up, "Camera up vector x,y,z")->capture_default_str();
+    if (blend_and_range)
+        cmd.add_option("--blend", a.blend, "constant:K | exact | cook-torrance | schlick | schlick:F90")->capture_default_str();
+    cmd.add_option("--ior", a.ior, "Relative index of refraction eta (default 1.5)");
+    cmd.add_option("--f0", a.f0, "Reflectance at normal incidence, instead of --ior");
+    cmd.add_option("--material", a.material, "Named material, instead of --ior (see glance fresnel --help)");
+    cmd.add_option("--diffuse", a.diffuse, "Blinn-Phong kd r,g,b (default 0.3,0.05,0.035)");
+    cmd.add_option("--specular", a.specular, "Blinn-Phong ks r,g,b (default 0.5,0.5,0.5)");
+    cmd.add_option("--shininess", a.shininess, "Blinn-Phong exponent (default 80)");
+    cmd.add_flag("--shadows", a.shadows, "Cast a shadow ray toward the light");
+    cmd.add_option("--background", a.background, "env | r,g,b | transparent")->capture_default_str();
+    cmd.add_option("--exposure", a.exposure, "Exposure in stops (all formats)")->capture_default_str();
+    cmd.add_option("--tonemap", a.tonemap, "PNG tone map: none | reinhard | aces (default aces)");
+    cmd.add_option("--threads", a.threads, "Worker threads (0 = all cores)")->capture_default_str();
+    cmd.add_flag("-q,--quiet", a.quiet, "No progress or warnings on stderr");
+}
+
+RenderJob parse_render_args(const RenderArgs& a) {
+    RenderJob job;
+    RenderSettings& s = job.settings;
+    std::tie(s.width, s.height) = parse_size(a.size, "--size");
+    s.spp = parse_int(a.spp, "--spp", 1, 4096);
+    s.blend = parse_blend(a.blend);
+    if (int(a.ior.has_value()) + int(a.f0.has_value()) + int(a.material.has_value()) > 1)
+        throw Error("--ior, --f0 and --material: give only one of them");
+    if (a.ior) s.material.ior = parse_number(*a.ior, "--ior");
+    if (a.f0) s.material.f0 = parse_number(*a.f0, "--f0");
+    if (a.material) apply_named_material(s.material, *a.material);
+    if (a.diffuse) s.material.diffuse = parse_vec3(*a.diffuse, "--diffuse");
+    if (a.specular) s.material.specular = parse_vec3(*a.specular, "--specular");
+    if (a.shininess) s.material.shininess = parse_number(*a.shininess, "--shininess");
+    s.shadows = a.shadows;
+    s.background = parse_background(a.background);
+    s.threads = parse_int(a.threads, "--threads", 0, 1024);
+    s.camera.fov_deg = parse_number(a.fov, "--fov");
+    s.camera.up = parse_vec3(a.up, "--up");
+    job.range = parse_env_range(a.env_range);
+    job.env_rotate = parse_number(a.env_rotate, "--env-rotate");
+    job.output.exposure = parse_number(a.exposure, "--exposure");
+    if (a.tonemap) job.output.tone_map = parse_tone_map(*a.tonemap);
+    if (a.camera_pos) job.camera_pos = parse_vec3(*a.camera_pos, "--camera-pos");
+    if (a.look_at) job.look_at = parse_vec3(*a.look_at, "--look-at");
+    validate(s); // everything but the camera's placement, before any file is read
+    return job;
+}
+
+void place_camera(RenderJob& job, const Scene& scene) {
+    Camera& cam = job.settings.camera;
+    const Camera framed = frame_bounds(scene.bounds(), cam.fov_deg, float(job.settings.width) / float(job.settings.height));
+    cam.position = job.camera_pos.value_or(framed.position);
+    cam.look_at = job.look_at.value_or(framed.look_at);
+    cam.validate();
+}
+
+void report_loading(const RenderArgs& a, const Scene& scene, const Environment& env) {
+    if (scene.report.degenerate_triangles > 0)
+        warn(a.quiet, fmt::format("{}: skipped {} degenerate triangles", a.model, scene.report.degenerate_triangles));
+    if (scene.report.repaired_normals > 0)
+        warn(a.quiet, fmt::format("{}: recomputed {} unusable normals", a.model, scene.report.repaired_normals));
+    if (env.stats().replaced_texels > 0)
+        warn(a.quiet, fmt::format("{}: replaced {} NaN, infinite or negative values with 0", a.env, env.stats().replaced_texels));
+}
+
+int do_render(const RenderArgs& a) {
+    RenderJob job = parse_render_args(a);
+    format_from_path(a.output);
+    check_writable(a.output);
+    const Scene scene = load_scene(a.model);
+    const Environment env = load_environment(a.env, job.range, job.env_rotate);
+    report_loading(a, scene, env);
+    place_camera(job, scene);
+    Progress progress(!a.quiet);
+    job.settings.progress = [&progress](int done, int total) { progress(done, total); };
+    write_image(a.output, render(scene, env, job.settings), job.output);
+    return 0;
+}
+
+// ---- compare: the note's four panels, and optional extras, on one labelled sheet -----------
+
+namespace {
+
+struct Panel {
+    std::string label;
+    Blend blend;
+    bool ldr = false;
+    Aov aov = Aov::Shaded;
+};
+
+// Viridis (van der Walt & Smith, matplotlib 2015), five stops: a perceptually even false colour.
+glm::vec3 false_colour(float t) {
+    constexpr glm::vec3 stops[5] = {{0.267f, 0.005f, 0.329f}, {0.229f, 0.322f, 0.546f}, {0.128f, 0.567f, 0.551f},
+                                    {0.369f, 0.789f, 0.383f}, {0.993f, 0.906f, 0.144f}};
+    t = std::clamp(t, 0.0f, 1.0f) * 4.0f;
+    const int i = std::min(int(t), 3);
+    return glm::mix(stops[i], stops[i + 1], t - float(i));
+}
+
+std::vector<Panel> panels_for(const std::string& extra, const Material& m) {
+    const std::string fresnel = m.conductor ? "Schlick" : fmt::format("Schlick, IOR {:g}", m.f0 ? fresnel::ior_from_f0(*m.f0) : m.ior);
+    std::vector<Panel> p = {
+        {"(a) constant 0.1", parse_blend("constant:0.1")},
+        {"(b) constant 0.5", parse_blend("constant:0.5")},
+        {"(c) " + fresnel + ", 8-bit map", parse_blend("schlick"), true},
+        {"(d) " + fresnel + ", HDR map", parse_blend("schlick"), false},
+    };
+    std::stringstream list(extra);
+    std::string name;
+    while (std::getline(list, name, ',')) {
+        if (name.empty()) continue;
+        if (name == "exact") p.push_back({"exact Fresnel, HDR", parse_blend("exact")});
+        else if (name == "cook-torrance") p.push_back({"Cook-Torrance, HDR", parse_blend("cook-torrance")});
+        else if (name == "fresnel-aov") p.push_back({"F (Schlick) as an image", parse_blend("schlick"), false, Aov::Fresnel});
+        else if (name == "diff") p.push_back({"|Schlick - exact| x 10", parse_blend("schlick"), false, Aov::SchlickError});
+        else throw Error("--panels: unknown panel '" + name.substr(0, 40) + "' (valid: exact, cook-torrance, fresnel-aov, diff)");
+    }
+    return p;
+}
+
+} // namespace
+
+int do_compare(const RenderArgs& a, const std::string& extra) {
+    RenderJob job = parse_render_args(a);
+    if (format_from_path(a.output) != ImageFormat::Png) throw Error(a.output + ": the comparison sheet is written as .png");
+    const std::vector<Panel> panels = panels_for(extra, job.settings.material);
+    for (const Panel& p : panels) {
+        RenderSettings s = job.settings;
+        s.blend = p.blend;
+        validate(s);
+    }
+    check_writable(a.output);
+    const Scene scene = load_scene(a.model);
+    const Environment hdr = load_environment(a.env, EnvRange::Hdr, job.env_rotate);
+    const Environment ldr = hdr.to_ldr();
+    report_loading(a, scene, hdr);
+    place_camera(job, scene);
+    const SceneAccel accel(scene);
+
+    const int pw = job.settings.width, ph = job.settings.height, label_h = std::max(20, ph / 16);
+    const int n = int(panels.size()), cols = n <= 4 ? std::min(n, 2) : 3, rows = (n + cols - 1) / cols;
+    Image sheet(cols * pw, rows * (ph + label_h), 3);
+    RasterCanvas canvas(sheet);
+    Progress progress(!a.quiet);
+    const float scale = std::exp2(job.output.exposure);
+    for (int i = 0; i < n; ++i) {
+        RenderSettings s = job.settings;
+        s.blend = panels[i].blend;
+        s.aov = panels[i].aov;
+        s.progress = [&progress, i, n](int done, int total) { progress(i * total + done, n * total); };
+        const Image img = render(accel, panels[i].ldr ? ldr : hdr, s);
+        const int ox = (i % cols) * pw, oy = (i / cols) * (ph + label_h);
+        for (int y = 0; y < ph; ++y)
+            for (int x = 0; x < pw; ++x) {
+                const float* src = img.at(x, y);
+                float* dst = sheet.at(ox + x, oy + y);
+                glm::vec3 c;
+                if (panels[i].aov == Aov::Fresnel) c = glm::clamp(glm::vec3(src[0], src[1], src[2]), 0.0f, 1.0f);
+                else if (panels[i].aov == Aov::SchlickError) c = false_colour(10.0f * std::max({src[0], src[1], src[2]}));
+                else
+                    for (int k = 0; k < 3; ++k) c[k] = linear_to_srgb(tone_map(src[k] * scale, job.output.tone_map));
+                dst[0] = c.x;
+                dst[1] = c.y;
+                dst[2] = c.z;
+            }
+        canvas.rect({float(ox), float(oy + ph)}, {float(pw), float(label_h)}, glm::vec3(0.08f));
+        canvas.text({float(ox) + 8.0f, float(oy + ph) + 0.5f * float(label_h) + 0.3f * float(label_h)}, panels[i].label,
+                    0.75f * float(label_h), glm::vec3(1.0f), TextAnchor::Start);
+    }
+    write_display_png(a.output, sheet);
+    return 0;
+}
+
+// ---- info -----------------------------------------------------------------------------------
+
+std::string json_string(std::string_view s) {
+    std::string out = "\"";
+    for (const unsigned char ch : s) {
+        if (ch == '"' || ch == '\\') {
+            out += '\\';
+            out += char(ch);
+        } else if (ch < 0x20) {
+            out += fmt::format("\\u{:04x}", ch);
+        } else {
+            out += char(ch);
+        }
+    }
+    return out + "\"";
+}
+
+namespace {
+std::string json_vec(glm::vec3 v) { return fmt::format("[{:.6g}, {:.6g}, {:.6g}]", v.x, v.y, v.z); }
+
+bool looks_like_image(const std::string& path) {
+    std::FILE* f = std::fopen(path.c_str(), "rb");
+    if (!f) return false;
+    unsigned char m[4] = {0, 0, 0, 0};
+    const std::size_t n = std::fread(m, 1, 4, f);
+    std::fclose(f);
+    return n >= 2 && ((m[0] == '#' && m[1] == '?') || (m[0] == 0x76 && m[1] == 0x2f) || (m[0] == 'P' && (m[1] == 'F' || m[1] == 'f')) ||
+                      (m[0] == 0x89 && m[1] == 'P') || (m[0] == 0xff && m[1] == 0xd8));
+}
+
+int info_command(const std::string& path, bool json) {
+    if (path == "default" || looks_like_image(path)) {
+        const Environment env = load_environment(path);
+        const EnvStats& st = env.stats();
+        const EnvLight& l = env.light();
+        if (json) {
+            fmt::print("{{\n  \"file\": {},\n  \"width\": {},\n  \"height\": {},\n  \"min_luminance\": {:.6g},\n"
+                       "  \"max_luminance\": {:.6g},\n  \"dynamic_range_stops\": {:.4g},\n  \"sky_level\": {:.6g},\n"
+                       "  \"brightest_direction\": {},\n  \"light\": {{\n    \"direction\": {},\n    \"colour\": {},\n"
+                       "    \"irradiance\": {},\n    \"intensity\": {:.6g},\n    \"solid_angle_sr\": {:.6g}\n  }},\n"
+                       "  \"replaced_texels\": {}\n}}\n",
+                       json_string(path), env.image().width, env.image().height, st.min_luminance, st.max_luminance,
+                       st.dynamic_range_stops, st.sky_level, json_vec(l.direction), json_vec(l.direction),
+                       json_vec(l.colour()), json_vec(l.irradiance), l.intensity(), l.solid_angle, st.replaced_texels);
+        } else {
+            fmt::print("{}: environment map {}x{}\n  luminance {:.4g} .. {:.4g} ({:.1f} stops), sky level {:.4g}\n"
+                       "  light toward {} (solid angle {:.3g} sr)\n  light irradiance {} (colour {}, intensity {:.4g})\n",
+                       path, env.image().width, env.image().height, st.min_luminance, st.max_luminance,
+                       st.dynamic_range_stops, st.sky_level, json_vec(l.direction), l.solid_angle,
+                       json_vec(l.irradiance), json_vec(l.colour()), l.intensity());
+        }
+        return 0;
+    }
+    const Scene scene = load_scene(path);
+    std::size_t vertices = 0;
+    for (const Mesh& m : scene.meshes) vertices += m.positions.size();
+    const Bounds b = scene.bounds();
+    if (json) {
+        fmt::print("{{\n  \"file\": {},\n  \"meshes\": {},\n  \"spheres\": {},\n  \"triangles\": {},\n  \"vertices\": {},\n"
+                   "  \"bounds_min\": {},\n  \"bounds_max\": {},\n  \"degenerate_triangles\": {},\n  \"repaired_normals\": {}\n}}\n",
+                   json_string(path), scene.meshes.size(), scene.spheres.size(), scene.triangle_count(), vertices, json_vec(b.lo),
+                   json_vec(b.hi), scene.report.degenerate_triangles, scene.report.repaired_normals);
+    } else {
+        fmt::print("{}: {} meshes, {} spheres, {} triangles, {} vertices\n  bounds {} .. {}\n  skipped {} degenerate triangles\n",
+                   path, scene.meshes.size(), scene.spheres.size(), scene.triangle_count(), vertices, json_vec(b.lo),
+                   json_vec(b.hi), scene.report.degenerate_triangles);
+    }
+    return 0;
+}
+
+} // namespace
+
+int do_info(const std::string& path, bool json) { return info_command(path, json); }
+
+} // namespace glance::cli
