@@ -1,5 +1,6 @@
 find_package(GTest REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(tinyxml2 REQUIRED)
 include(GoogleTest)
 
 # Real maps and meshes live in ../shared/data beside the clone; tests that use them have
@@ -8,7 +9,7 @@ get_filename_component(GLANCE_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data"
 
 function(glance_test name)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE glance GTest::gtest_main nlohmann_json::nlohmann_json)
+  target_link_libraries(${name} PRIVATE glance GTest::gtest_main nlohmann_json::nlohmann_json tinyxml2::tinyxml2)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_options(${name} PRIVATE ${GLANCE_WARNINGS})
   target_compile_definitions(${name} PRIVATE
@@ -24,7 +25,9 @@ glance_test(test_image image/test_image.cpp)
 glance_test(test_env env/test_env.cpp)
 glance_test(test_scene scene/test_scene.cpp)
 glance_test(test_render render/test_render.cpp render/test_analytic_sphere.cpp)
-glance_test(test_cli cli/test_parse.cpp cli/test_bad_input.cpp cli/test_interrupt.cpp)
+glance_test(test_cli cli/test_parse.cpp cli/test_bad_input.cpp cli/test_interrupt.cpp
+  cli/test_fresnel_command.cpp cli/test_compare_plot.cpp)
+glance_test(test_materials fresnel/test_materials.cpp)
 
 # Installs into a scratch prefix and builds a small program against find_package(glance).
 add_test(NAME install.consumer_builds_against_installed_package

@@ -9,7 +9,7 @@ packages=(
   libpng-dev libturbojpeg0-dev      # PNG and JPEG decoding (hardened decoders)
   libtinyobjloader-dev libtinygltf-dev nlohmann-json3-dev  # OBJ, glTF (and JSON in tests)
   libglm-dev libcli11-dev libfmt-dev
-  libgtest-dev libbenchmark-dev
+  libgtest-dev libbenchmark-dev libtinyxml2-dev   # tests (tinyxml2 checks the SVG plots)
 )
 sudo=""
 if [ "$(id -u)" -ne 0 ]; then sudo="sudo"; fi

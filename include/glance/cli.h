@@ -13,7 +13,8 @@
 
 namespace glance::cli {
 
-/// A finite number.
+/// A finite number, in double precision (for tables) or float (for rendering).
+double parse_real(std::string_view text, std::string_view option);
 float parse_number(std::string_view text, std::string_view option);
 /// A whole number in [lo, hi].
 int parse_int(std::string_view text, std::string_view option, int lo, int hi);

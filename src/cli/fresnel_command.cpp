@@ -84,7 +84,7 @@ std::vector<double> parse_angles(const std::optional<std::string>& angles, const
         std::stringstream list(*angles);
         std::string item;
         while (std::getline(list, item, ',')) {
-            const double a = parse_number(item, "--angles");
+            const double a = parse_real(item, "--angles");
             if (a < 0.0 || a > 90.0) throw Error("--angles: '" + item + "' is outside [0, 90] degrees");
             out.push_back(a);
         }
@@ -162,19 +162,19 @@ int do_fresnel(const FresnelArgs& a) {
 
     Surface s;
     if (a.ior) {
-        const double eta = parse_number(*a.ior, "--ior");
+        const double eta = parse_real(*a.ior, "--ior");
         if (!(eta > 0.0)) throw Error("--ior: must be positive");
         s.eta[0] = eta;
     }
     if (a.f0) {
-        const double f0 = parse_number(*a.f0, "--f0");
+        const double f0 = parse_real(*a.f0, "--f0");
         if (!(f0 >= 0.0 && f0 < 1.0)) throw Error("--f0: must be in [0, 1)");
         if (model == "conductor") throw Error("--f0: a conductor needs --ior and --k (or --material)");
         s.f0 = f0;
         s.eta[0] = fr::ior_from_f0(f0);
     }
     if (a.k) {
-        s.k[0] = parse_number(*a.k, "--k");
+        s.k[0] = parse_real(*a.k, "--k");
         if (s.k[0] < 0.0) throw Error("--k: must not be negative");
     }
     if (a.material) {
@@ -189,7 +189,7 @@ int do_fresnel(const FresnelArgs& a) {
         }
     }
     if (model == "conductor") s.conductor = true;
-    const double f90 = a.f90 ? parse_number(*a.f90, "--f90") : 1.0;
+    const double f90 = a.f90 ? parse_real(*a.f90, "--f90") : 1.0;
     if (!(f90 >= 0.0 && f90 <= 1.0)) throw Error("--f90: must be in [0, 1]");
     const std::vector<double> angles = parse_angles(a.angles, a.steps);
 

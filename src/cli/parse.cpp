@@ -4,6 +4,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <limits>
 #include <string>
 
 namespace glance::cli {
@@ -15,7 +16,13 @@ std::string quoted(std::string_view option, std::string_view text) {
 } // namespace
 
 float parse_number(std::string_view text, std::string_view option) {
-    float v = 0.0f;
+    const double v = parse_real(text, option);
+    if (std::abs(v) > double(std::numeric_limits<float>::max())) throw Error(quoted(option, text) + " is out of range");
+    return float(v);
+}
+
+double parse_real(std::string_view text, std::string_view option) {
+    double v = 0.0;
     const char* end = text.data() + text.size();
     const char* begin = text.data() + (text.starts_with('+') ? 1 : 0);
     const auto [ptr, ec] = std::from_chars(begin, end, v);
