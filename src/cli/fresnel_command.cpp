@@ -104,6 +104,9 @@ struct Surface {
     std::optional<double> f0; ///< given by --f0
 };
 
+// A table's float constant as the decimal it was written as (1.333f prints as 1.333, not 1.33299994).
+double decimal(float v) { return std::stod(fmt::format("{}", v)); }
+
 double deg_to_cos(double deg) {
     return deg >= 90.0 ? 0.0 : std::cos(deg * std::numbers::pi / 180.0);
 }
@@ -129,7 +132,7 @@ int schlick_error_table(const FresnelArgs& a) {
     for (const OpticalMaterial* m : list) {
         const int channels = m->conductor ? 3 : 1;
         for (int ch = 0; ch < channels; ++ch) {
-            const double n = m->conductor ? m->eta[ch] : m->ior, k = m->conductor ? m->k[ch] : 0.0;
+            const double n = decimal(m->conductor ? m->eta[ch] : m->ior), k = decimal(m->conductor ? m->k[ch] : 0.0f);
             const double f0 = m->conductor ? fr::conductor_f0(n, k) : fr::f0_from_ior(n);
             double worst_abs = 0, at_abs = 0, worst_rel = 0, at_rel = 0;
             for (int i = 0; i <= 9000; ++i) { // 0.01° steps
@@ -183,9 +186,9 @@ int do_fresnel(const FresnelArgs& a) {
             if (model == "cook-torrance") throw Error("--model cook-torrance: the closed form is for dielectrics, not " + std::string(m.name));
             s.conductor = true;
             s.channels = 3;
-            for (int i = 0; i < 3; ++i) s.eta[i] = m.eta[i], s.k[i] = m.k[i];
+            for (int i = 0; i < 3; ++i) s.eta[i] = decimal(m.eta[i]), s.k[i] = decimal(m.k[i]);
         } else {
-            s.eta[0] = m.ior;
+            s.eta[0] = decimal(m.ior);
         }
     }
     if (model == "conductor") s.conductor = true;

@@ -96,9 +96,9 @@ void draw(Canvas& cv, const std::vector<Curve>& curves, const std::vector<std::s
 
     const auto sampled = [&](const Frame& f, const std::function<double(double)>& fn) {
         std::vector<glm::vec2> pts;
-        for (int i = 0; i <= 360; ++i) {
-            const double deg = i / 4.0;
-            pts.push_back(f.at(deg, fn(i == 360 ? 0.0 : std::cos(deg * std::numbers::pi / 180.0))));
+        for (int i = 0; i <= 180; ++i) { // every half degree
+            const double deg = i / 2.0;
+            pts.push_back(f.at(deg, fn(i == 180 ? 0.0 : std::cos(deg * std::numbers::pi / 180.0))));
         }
         return pts;
     };
