@@ -84,6 +84,7 @@ class Environment {
 Image make_default_environment(int width = 1024);
 
 /// "default" or a path to .hdr/.exr/.pfm/.png/.jpg. Throws glance::Error naming the file.
-Environment load_environment(const std::string& spec, EnvRange range = EnvRange::Hdr, float rotate_deg = 0.0f);
+Environment load_environment(const std::string& spec, EnvRange range = EnvRange::Hdr, float rotate_deg = 0.0f,
+                             const ImageLimits& limits = {});
 
 } // namespace glance

@@ -79,6 +79,7 @@ struct RenderSettings {
     Background background;
     Aov aov = Aov::Shaded;
     int threads = 0; ///< 0: all cores
+    ImageLimits limits; ///< the output size must fit these too
     /// Called (serialised) as tiles finish: (tiles done, tiles total).
     std::function<void(int, int)> progress;
     /// When set and it becomes true, the render stops early and throws glance::Error.

@@ -38,6 +38,7 @@ struct RenderArgs {
     std::string exposure = "0";
     std::optional<std::string> tonemap;
     std::string threads = "0";
+    std::string max_side = "32768", max_pixels = "268435456";
     bool quiet = false;
 };
 

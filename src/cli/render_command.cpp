@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <sstream>
 #include <unistd.h>
 
@@ -49,6 +50,8 @@ void add_render_options(CLI::App& cmd, RenderArgs& a, bool blend_and_range) {
     cmd.add_option("--exposure", a.exposure, "Exposure in stops (all formats)")->capture_default_str();
     cmd.add_option("--tonemap", a.tonemap, "PNG tone map: none | reinhard | aces (default aces)");
     cmd.add_option("--threads", a.threads, "Worker threads (0 = all cores)")->capture_default_str();
+    cmd.add_option("--max-side", a.max_side, "Refuse images (inputs and output) wider or taller than this")->capture_default_str();
+    cmd.add_option("--max-pixels", a.max_pixels, "Refuse images (inputs and output) with more pixels than this")->capture_default_str();
     cmd.add_flag("-q,--quiet", a.quiet, "No progress or warnings on stderr");
 }
 
@@ -69,6 +72,8 @@ RenderJob parse_render_args(const RenderArgs& a) {
     s.shadows = a.shadows;
     s.background = parse_background(a.background);
     s.threads = parse_int(a.threads, "--threads", 0, 1024);
+    s.limits.max_side = parse_int(a.max_side, "--max-side", 1, 1 << 20);
+    s.limits.max_pixels = parse_int(a.max_pixels, "--max-pixels", 1, std::numeric_limits<int>::max());
     s.camera.fov_deg = parse_number(a.fov, "--fov");
     s.camera.up = parse_vec3(a.up, "--up");
     job.range = parse_env_range(a.env_range);
@@ -103,7 +108,7 @@ int do_render(const RenderArgs& a) {
     format_from_path(a.output);
     check_writable(a.output);
     const Scene scene = load_scene(a.model);
-    const Environment env = load_environment(a.env, job.range, job.env_rotate);
+    const Environment env = load_environment(a.env, job.range, job.env_rotate, job.settings.limits);
     report_loading(a, scene, env);
     place_camera(job, scene);
     Progress progress(!a.quiet);
@@ -166,7 +171,7 @@ int do_compare(const RenderArgs& a, const std::string& extra) {
     }
     check_writable(a.output);
     const Scene scene = load_scene(a.model);
-    const Environment hdr = load_environment(a.env, EnvRange::Hdr, job.env_rotate);
+    const Environment hdr = load_environment(a.env, EnvRange::Hdr, job.env_rotate, job.settings.limits);
     const Environment ldr = hdr.to_ldr();
     report_loading(a, scene, hdr);
     place_camera(job, scene);
@@ -174,6 +179,7 @@ int do_compare(const RenderArgs& a, const std::string& extra) {
 
     const int pw = job.settings.width, ph = job.settings.height, label_h = std::max(20, ph / 16);
     const int n = int(panels.size()), cols = n <= 4 ? std::min(n, 2) : 3, rows = (n + cols - 1) / cols;
+    check_image_size("--size (the whole sheet)", std::int64_t(cols) * pw, std::int64_t(rows) * (ph + label_h), job.settings.limits);
     Image sheet(cols * pw, rows * (ph + label_h), 3);
     RasterCanvas canvas(sheet);
     Progress progress(!a.quiet);

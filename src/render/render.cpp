@@ -112,7 +112,7 @@ glm::vec3 blend_factor(const Blend& blend, const Material& m, float c) {
 }
 
 void validate(const RenderSettings& s) {
-    check_image_size("--size", s.width, s.height);
+    check_image_size("--size", s.width, s.height, s.limits);
     // The float image, the 8-bit copy and the encoder's buffer: about 24 bytes a pixel.
     const double need = double(s.width) * double(s.height) * 24.0;
     const double have = double(sysconf(_SC_PHYS_PAGES)) * double(sysconf(_SC_PAGESIZE));

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <filesystem>
 #include <unordered_map>
+#include <unistd.h>
 
 namespace glance {
 
@@ -102,6 +103,19 @@ void compute_smooth_normals(Mesh& mesh, LoadReport& report) {
     }
 }
 
+void check_memory_for(const Scene& scene, const std::string& name, double available_bytes) {
+    // What rendering will add: Embree's copy of the vertices and indices and its BVH, about
+    // 100 bytes a triangle at high build quality (Embree 3 documentation, "Memory"), besides the
+    // mesh itself (24 bytes a vertex, 12 a triangle).
+    std::size_t vertices = 0;
+    for (const Mesh& m : scene.meshes) vertices += m.positions.size();
+    const double need = double(scene.triangle_count()) * 112.0 + double(vertices) * 36.0;
+    const double have = available_bytes > 0.0 ? available_bytes : double(sysconf(_SC_PHYS_PAGES)) * double(sysconf(_SC_PAGESIZE));
+    if (have > 0 && need > 0.75 * have)
+        throw Error(name + ": " + std::to_string(scene.triangle_count()) + " triangles need about " +
+                    std::to_string(int(need / double(1 << 20))) + " MiB to render, more than this machine has");
+}
+
 bool is_builtin_model(const std::string& spec) { return spec == "sphere" || spec == "torus" || spec == "teapot"; }
 
 Scene load_scene(const std::string& spec) {
@@ -123,6 +137,7 @@ Scene load_scene(const std::string& spec) {
     }
     if (scene.triangle_count() == 0 && scene.spheres.empty())
         throw Error(spec + ": nothing to render (no valid triangles)");
+    check_memory_for(scene, spec);
     return scene;
 }
 

@@ -99,6 +99,9 @@ const BadCase kCases[] = {
     {"env_rotate_nan", "--env-rotate nan", "--env-rotate"},
     {"threads_negative", "--threads -1", "--threads"},
     {"unknown_option", "--shiny", "--shiny"},
+    {"output_over_pixel_limit", "--max-pixels 100 --size 20x20", "limit of 100 pixels"},
+    {"input_over_side_limit", "--env {d}/good.hdr --max-side 16", "limit of 16 pixels per side"},
+    {"max_pixels_garbage", "--max-pixels lots", "--max-pixels"},
 };
 
 class BadInput : public ::testing::TestWithParam<BadCase> {};
@@ -109,9 +112,11 @@ TEST_P(BadInput, OneLineErrorNonZeroExitNoOutput) {
     test::ScratchDir d;
     prepare_bad_files(d);
     const BadCase& c = GetParam();
-    const auto r = test::run_glance("render " + expand(c.args, d.path.string()) + " --size 32x32 -o '" + d / "out.png" + "'" +
-                                        (std::string(c.args).find("--size") != std::string::npos ? "" : ""),
+    const bool sized = c.args.find("--size") != std::string::npos;
+    const auto r = test::run_glance("render " + expand(c.args, d.path.string()) + (sized ? "" : " --size 32x32") + " -o '" +
+                                        d / "out.png" + "'",
                                     d.path.string());
+    EXPECT_EQ(r.err.find("required but received"), std::string::npos) << "an option given twice: " << r.err;
     EXPECT_NE(r.status, 0);
     EXPECT_LT(r.status, 128) << "killed by a signal: " << r.err;
     EXPECT_EQ(r.err.rfind("glance: error: ", 0), 0u) << r.err;

@@ -229,3 +229,14 @@ TEST(Obj, StatementsGlanceDoesNotUseAreIgnored) {
                                      "usemtl x\ns 1\nl 1 2\nf 1/1 2/1 3/1\n");
     EXPECT_EQ(glance::load_scene(dir / "t.obj").triangle_count(), 1u);
 }
+
+TEST(SceneBadInput, ModelsTooLargeForMemoryAreRefused) {
+    const glance::Scene teapot = glance::load_scene("teapot"); // passed the check against this machine
+    EXPECT_NO_THROW(glance::check_memory_for(teapot, "teapot", 1e9));
+    try {
+        glance::check_memory_for(teapot, "teapot", 1e5); // a machine with 100 kB
+        FAIL();
+    } catch (const glance::Error& e) {
+        EXPECT_NE(std::string(e.what()).find("more than this machine has"), std::string::npos);
+    }
+}
