@@ -25,7 +25,7 @@ std::string used_statements(const std::string& text) {
     out.reserve(text.size());
     std::size_t pos = 0;
     while (pos < text.size()) {
-        std::size_t end = text.find('\n', pos);
+        std::size_t end = text.find_first_of("\r\n", pos); // tinyobjloader ends lines at \r too
         if (end == std::string::npos) end = text.size();
         std::size_t start = pos;
         while (start < end && (text[start] == ' ' || text[start] == '\t')) ++start;
