@@ -78,6 +78,8 @@ struct RenderSettings {
     bool shadows = false;
     Background background;
     Aov aov = Aov::Shaded;
+    /// Trace the primary and shadow rays only: no shading, the image stays black (the floor).
+    bool trace_only = false;
     int threads = 0; ///< 0: all cores
     ImageLimits limits; ///< the output size must fit these too
     /// Called (serialised) as tiles finish: (tiles done, tiles total).

@@ -236,10 +236,13 @@ glm::vec3 aov_value(const RenderSettings& s, float c) {
     return glm::abs(blend_factor(schlick, s.material, c) - blend_factor(exact, s.material, c));
 }
 
-struct Hit {
-    bool hit = false;
-    glm::vec3 p{0.0f}, n{0.0f};
-};
+void finish_tile(std::atomic<int>& done, int total, std::mutex& m, const RenderSettings& s) {
+    const int finished = ++done;
+    if (s.progress) {
+        const std::lock_guard lock(m);
+        s.progress(finished, total);
+    }
+}
 
 } // namespace
 
@@ -271,91 +274,123 @@ Image render(const SceneAccel& accel, const Environment& env, const RenderSettin
     const float eps = 1e-4f * std::max(scene.bounds().radius(), 1e-3f);
     const glm::vec3 light_dir = env.light().direction;
 
-    const auto trace = [&](glm::vec3 org, glm::vec3 dir) {
-        RTCIntersectContext ctx;
-        rtcInitIntersectContext(&ctx);
-        RTCRayHit rh{};
-        rh.ray.org_x = org.x, rh.ray.org_y = org.y, rh.ray.org_z = org.z;
-        rh.ray.dir_x = dir.x, rh.ray.dir_y = dir.y, rh.ray.dir_z = dir.z;
-        rh.ray.tnear = 0.0f;
-        rh.ray.tfar = std::numeric_limits<float>::infinity();
-        rh.ray.mask = ~0u;
-        rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-        rtcIntersect1(es->scene, &ctx, &rh);
-        Hit h;
-        if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return h;
-        h.hit = true;
-        h.p = org + rh.ray.tfar * dir;
-        if (rh.hit.geomID < scene.meshes.size()) {
-            const Mesh& m = scene.meshes[rh.hit.geomID];
-            const std::uint32_t* tri = &m.indices[std::size_t(rh.hit.primID) * 3];
-            const float b1 = rh.hit.u, b2 = rh.hit.v;
-            h.n = (1.0f - b1 - b2) * m.normals[tri[0]] + b1 * m.normals[tri[1]] + b2 * m.normals[tri[2]];
-        } else {
-            const Sphere& sp = scene.spheres[rh.hit.geomID - scene.meshes.size()];
-            h.n = h.p - sp.center; // exact: the analytic normal at the analytic hit
-        }
-        const float len = glm::length(h.n);
-        h.n = len > 0.0f ? h.n / len : -dir;
-        return h;
-    };
-    const auto occluded = [&](glm::vec3 org, glm::vec3 dir) {
-        RTCIntersectContext ctx;
-        rtcInitIntersectContext(&ctx);
-        RTCRay ray{};
-        ray.org_x = org.x, ray.org_y = org.y, ray.org_z = org.z;
-        ray.dir_x = dir.x, ray.dir_y = dir.y, ray.dir_z = dir.z;
-        ray.tnear = 0.0f;
-        ray.tfar = std::numeric_limits<float>::infinity();
-        ray.mask = ~0u;
-        rtcOccluded1(es->scene, &ctx, &ray);
-        return ray.tfar < 0.0f;
-    };
-
+    // Per tile: all primary rays as one coherent stream (rtcIntersect1M), then the shadow rays
+    // of the hits that face the light (rtcOccluded1M), then shading. Buffers live per task, so
+    // nothing is allocated per pixel. With trace_only the same rays are traced and nothing else
+    // is done: the floor that bench/ compares the render against.
     const int tiles_x = (s.width + kTile - 1) / kTile, tiles_y = (s.height + kTile - 1) / kTile;
     const int total = tiles_x * tiles_y;
+    const std::size_t max_rays = std::size_t(kTile) * kTile * std::size_t(s.spp);
     std::atomic<int> done{0};
     std::atomic<bool> cancelled{false};
     std::mutex progress_mutex;
     tbb::parallel_for(tbb::blocked_range<int>(0, total, 1), [&](const tbb::blocked_range<int>& range) {
         std::vector<int> perm(std::size_t(s.spp));
+        std::vector<RTCRayHit> primary(max_rays);
+        std::vector<RTCRay> shadow(max_rays);
+        std::vector<int> shadow_of(max_rays);
+        std::vector<glm::vec3> normal(max_rays);
+        RTCIntersectContext ctx;
+        rtcInitIntersectContext(&ctx);
+        ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
         for (int tile = range.begin(); tile != range.end(); ++tile) {
             if (s.cancel && s.cancel->load(std::memory_order_relaxed)) {
                 cancelled = true;
                 return;
             }
             const int x0 = (tile % tiles_x) * kTile, y0 = (tile / tiles_x) * kTile;
-            for (int py = y0; py < std::min(y0 + kTile, s.height); ++py)
-                for (int px = x0; px < std::min(x0 + kTile, s.width); ++px) {
+            const int x1 = std::min(x0 + kTile, s.width), y1 = std::min(y0 + kTile, s.height);
+            std::size_t n = 0;
+            for (int py = y0; py < y1; ++py)
+                for (int px = x0; px < x1; ++px) {
                     const std::uint32_t seed = pcg_hash(std::uint32_t(py) * 65599u + std::uint32_t(px));
                     for (int k = 0; k < s.spp; ++k) perm[k] = k;
                     for (int k = s.spp - 1; k > 0; --k) std::swap(perm[k], perm[pcg_hash(seed + std::uint32_t(k)) % std::uint32_t(k + 1)]);
-                    glm::vec3 sum(0.0f);
-                    float coverage = 0.0f;
-                    for (int k = 0; k < s.spp; ++k) {
+                    for (int k = 0; k < s.spp; ++k, ++n) {
                         const glm::vec2 j = stratified(k, s.spp, seed, perm);
                         const float sx = (2.0f * (float(px) + j.x) / float(s.width) - 1.0f) * tan_half * aspect;
                         const float sy = (1.0f - 2.0f * (float(py) + j.y) / float(s.height)) * tan_half;
                         const glm::vec3 dir = glm::normalize(sx * u + sy * v - w);
-                        const Hit h = trace(cam.position, dir);
-                        if (!h.hit) {
+                        RTCRayHit& rh = primary[n];
+                        rh.ray.org_x = cam.position.x, rh.ray.org_y = cam.position.y, rh.ray.org_z = cam.position.z;
+                        rh.ray.dir_x = dir.x, rh.ray.dir_y = dir.y, rh.ray.dir_z = dir.z;
+                        rh.ray.tnear = 0.0f;
+                        rh.ray.tfar = std::numeric_limits<float>::infinity();
+                        rh.ray.mask = ~0u;
+                        rh.ray.time = 0.0f;
+                        rh.ray.flags = 0;
+                        rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+                        rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+                    }
+                }
+            rtcIntersect1M(es->scene, &ctx, primary.data(), unsigned(n), sizeof(RTCRayHit));
+
+            // Normals at the hits, turned toward the viewer; shadow rays for those facing the light.
+            std::size_t n_shadow = 0;
+            for (std::size_t i = 0; i < n; ++i) {
+                const RTCRayHit& rh = primary[i];
+                if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) continue;
+                const glm::vec3 dir(rh.ray.dir_x, rh.ray.dir_y, rh.ray.dir_z);
+                const glm::vec3 p = cam.position + rh.ray.tfar * dir;
+                glm::vec3 nrm;
+                if (rh.hit.geomID < scene.meshes.size()) {
+                    const Mesh& m = scene.meshes[rh.hit.geomID];
+                    const std::uint32_t* tri = &m.indices[std::size_t(rh.hit.primID) * 3];
+                    nrm = (1.0f - rh.hit.u - rh.hit.v) * m.normals[tri[0]] + rh.hit.u * m.normals[tri[1]] + rh.hit.v * m.normals[tri[2]];
+                } else {
+                    nrm = p - scene.spheres[rh.hit.geomID - scene.meshes.size()].center; // exact: the analytic normal
+                }
+                const float len = glm::length(nrm);
+                nrm = len > 0.0f ? nrm / len : -dir;
+                if (glm::dot(nrm, dir) > 0.0f) nrm = -nrm;
+                normal[i] = nrm;
+                if (!s.shadows || glm::dot(nrm, light_dir) <= 0.0f) continue;
+                const glm::vec3 o = p + eps * nrm;
+                RTCRay& r = shadow[n_shadow];
+                r.org_x = o.x, r.org_y = o.y, r.org_z = o.z;
+                r.dir_x = light_dir.x, r.dir_y = light_dir.y, r.dir_z = light_dir.z;
+                r.tnear = 0.0f;
+                r.tfar = std::numeric_limits<float>::infinity();
+                r.mask = ~0u;
+                r.time = 0.0f;
+                r.flags = 0;
+                shadow_of[n_shadow++] = int(i);
+            }
+            if (n_shadow > 0) rtcOccluded1M(es->scene, &ctx, shadow.data(), unsigned(n_shadow), sizeof(RTCRay));
+            if (s.trace_only) {
+                finish_tile(done, total, progress_mutex, s);
+                continue;
+            }
+
+            // Shading: visibility of the light per hit, then the pixel's samples averaged.
+            for (std::size_t k = 0; k < n_shadow; ++k) shadow_of[k] = shadow[k].tfar < 0.0f ? -1 - shadow_of[k] : shadow_of[k];
+            std::size_t next_shadow = 0, i = 0;
+            for (int py = y0; py < y1; ++py)
+                for (int px = x0; px < x1; ++px) {
+                    glm::vec3 sum(0.0f);
+                    float coverage = 0.0f;
+                    for (int k = 0; k < s.spp; ++k, ++i) {
+                        const RTCRayHit& rh = primary[i];
+                        const glm::vec3 dir(rh.ray.dir_x, rh.ray.dir_y, rh.ray.dir_z);
+                        if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) {
                             if (s.aov != Aov::Shaded) continue;
                             if (s.background.kind == Background::Kind::Environment) sum += env.radiance(dir);
                             else if (s.background.kind == Background::Kind::Colour) sum += s.background.colour;
                             continue;
                         }
-                        const glm::vec3 view = -dir;
-                        const glm::vec3 n = glm::dot(h.n, view) < 0.0f ? -h.n : h.n;
-                        if (s.aov != Aov::Shaded) {
-                            sum += aov_value(s, std::clamp(glm::dot(n, view), 0.0f, 1.0f));
-                            coverage += 1.0f;
-                            continue;
-                        }
                         float visible = 1.0f;
-                        if (s.shadows && glm::dot(n, light_dir) > 0.0f)
-                            visible = occluded(h.p + eps * n, light_dir) ? 0.0f : 1.0f;
-                        sum += shade(env, s, n, view, visible);
+                        if (next_shadow < n_shadow) {
+                            const int tag = shadow_of[next_shadow];
+                            const bool occluded = tag < 0;
+                            if (std::size_t(occluded ? -1 - tag : tag) == i) {
+                                visible = occluded ? 0.0f : 1.0f;
+                                ++next_shadow;
+                            }
+                        }
+                        const glm::vec3 view = -dir;
                         coverage += 1.0f;
+                        if (s.aov != Aov::Shaded) sum += aov_value(s, std::clamp(glm::dot(normal[i], view), 0.0f, 1.0f));
+                        else sum += shade(env, s, normal[i], view, visible);
                     }
                     float* out = img.at(px, py);
                     // With a transparent background colour is kept straight (not premultiplied).
@@ -365,11 +400,7 @@ Image render(const SceneAccel& accel, const Environment& env, const RenderSettin
                     out[2] = sum.z * inv;
                     if (transparent) out[3] = coverage / float(s.spp);
                 }
-            const int finished = ++done;
-            if (s.progress) {
-                const std::lock_guard lock(progress_mutex);
-                s.progress(finished, total);
-            }
+            finish_tile(done, total, progress_mutex, s);
         }
     });
     if (cancelled || (s.cancel && s.cancel->load())) throw Error("render cancelled");
