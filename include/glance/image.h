@@ -65,6 +65,11 @@ ImageFormat format_from_path(const std::string& path);
 /// Writes atomically (temporary file, then rename). Throws glance::Error on failure.
 void write_image(const std::string& path, const Image& image, const WriteOptions& options = {});
 
+/// The two halves of write_image, for callers that time them: the file's bytes in memory, and
+/// the atomic write of bytes to path.
+std::vector<unsigned char> encode_image(ImageFormat format, const Image& image, const WriteOptions& options = {});
+void write_file(const std::string& path, const std::vector<unsigned char>& bytes);
+
 /// Writes a text file atomically (temporary file, then rename). Throws glance::Error on failure.
 void write_text_atomic(const std::string& path, std::string_view text);
 

@@ -40,6 +40,8 @@ struct RenderArgs {
     std::string threads = "0";
     std::string max_side = "32768", max_pixels = "268435456";
     bool quiet = false;
+    bool timings = false;   ///< print per-stage wall times on stderr
+    bool trace_only = false; ///< trace the rays only (the floor), write nothing
 };
 
 

@@ -10,6 +10,7 @@
 #include <glm/glm.hpp>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -53,6 +54,10 @@ void add_render_options(CLI::App& cmd, RenderArgs& a, bool blend_and_range) {
     cmd.add_option("--max-side", a.max_side, "Refuse images (inputs and output) wider or taller than this")->capture_default_str();
     cmd.add_option("--max-pixels", a.max_pixels, "Refuse images (inputs and output) with more pixels than this")->capture_default_str();
     cmd.add_flag("-q,--quiet", a.quiet, "No progress or warnings on stderr");
+    if (blend_and_range) {
+        cmd.add_flag("--timings", a.timings, "Print the wall time of each stage on stderr (JSON)");
+        cmd.add_flag("--trace-only", a.trace_only, "Trace the primary and shadow rays only, write nothing (benchmarks)");
+    }
 }
 
 RenderJob parse_render_args(const RenderArgs& a) {
@@ -103,17 +108,58 @@ void report_loading(const RenderArgs& a, const Scene& scene, const Environment& 
         warn(a.quiet, fmt::format("{}: replaced {} NaN, infinite or negative values with 0", a.env, env.stats().replaced_texels));
 }
 
+namespace {
+// Wall-clock stage times for --timings.
+class Stopwatch {
+  public:
+    double lap() {
+        const auto now = std::chrono::steady_clock::now();
+        const double s = std::chrono::duration<double>(now - last_).count();
+        last_ = now;
+        return s;
+    }
+
+  private:
+    std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+};
+} // namespace
+
 int do_render(const RenderArgs& a) {
+    Stopwatch clock;
+    std::vector<std::pair<const char*, double>> stages;
     RenderJob job = parse_render_args(a);
-    format_from_path(a.output);
-    check_writable(a.output);
+    const ImageFormat format = format_from_path(a.output);
+    if (!a.trace_only) check_writable(a.output);
+    stages.emplace_back("setup", clock.lap());
     const Scene scene = load_scene(a.model);
+    stages.emplace_back("load_model", clock.lap());
     const Environment env = load_environment(a.env, job.range, job.env_rotate, job.settings.limits);
+    stages.emplace_back("load_env", clock.lap());
     report_loading(a, scene, env);
     place_camera(job, scene);
+    const SceneAccel accel(scene);
+    stages.emplace_back("bvh", clock.lap());
     Progress progress(!a.quiet);
     job.settings.progress = [&progress](int done, int total) { progress(done, total); };
-    write_image(a.output, render(scene, env, job.settings), job.output);
+    job.settings.trace_only = a.trace_only;
+    const Image img = render(accel, env, job.settings);
+    stages.emplace_back(a.trace_only ? "trace" : "render", clock.lap());
+    if (!a.trace_only) {
+        const std::vector<unsigned char> bytes = encode_image(format, img, job.output);
+        stages.emplace_back("encode", clock.lap());
+        write_file(a.output, bytes);
+        stages.emplace_back("write", clock.lap());
+    }
+    if (a.timings) {
+        std::string line = "{";
+        double total = 0;
+        for (const auto& [name, s] : stages) {
+            line += fmt::format("\"{}\": {:.6f}, ", name, s);
+            total += s;
+        }
+        fmt::print(stderr, "timings: {}\"total\": {:.6f}, \"megapixels\": {:.6f}}}\n", line, total,
+                   double(job.settings.width) * job.settings.height / 1e6);
+    }
     return 0;
 }
 

@@ -44,21 +44,29 @@ LightRegion find_light(const Image& map) {
     std::vector<double> omega(h);
     for (int j = 0; j < h; ++j) omega[j] = texel_solid_angle(j, w, h);
 
-    // Steps 2 and 3: blurred maximum.
-    double best = -1.0;
-    int px = 0, py = 0;
+    // Steps 2 and 3: blurred maximum. The kernel is separable: a horizontal pass per row (ω is
+    // constant along a row), then the vertical pass weighted by each row's ω.
+    std::vector<float> hx(y.size());
     for (int j = 0; j < h; ++j)
         for (int i = 0; i < w; ++i) {
-            double num = 0.0, den = 0.0;
-            for (int dj = -2; dj <= 2; ++dj) {
-                const int jj = std::clamp(j + dj, 0, h - 1);
-                for (int di = -2; di <= 2; ++di) {
-                    const int ii = ((i + di) % w + w) % w;
-                    const double wt = kBinomial[di + 2] * kBinomial[dj + 2] * omega[jj];
-                    num += wt * y[std::size_t(jj) * w + ii];
-                    den += wt;
-                }
-            }
+            double acc = 0.0;
+            for (int di = -2; di <= 2; ++di) acc += kBinomial[di + 2] * y[std::size_t(j) * w + ((i + di) % w + w) % w];
+            hx[std::size_t(j) * w + i] = float(acc);
+        }
+    double best = -1.0;
+    int px = 0, py = 0;
+    for (int j = 0; j < h; ++j) {
+        double den = 0.0;
+        int rows[5];
+        double weight[5];
+        for (int dj = -2; dj <= 2; ++dj) {
+            rows[dj + 2] = std::clamp(j + dj, 0, h - 1);
+            weight[dj + 2] = kBinomial[dj + 2] * omega[rows[dj + 2]];
+            den += 16.0 * weight[dj + 2];
+        }
+        for (int i = 0; i < w; ++i) {
+            double num = 0.0;
+            for (int k = 0; k < 5; ++k) num += weight[k] * hx[std::size_t(rows[k]) * w + i];
             const double yb = num / den;
             if (yb > best) {
                 best = yb;
@@ -66,6 +74,7 @@ LightRegion find_light(const Image& map) {
                 py = j;
             }
         }
+    }
 
     // Step 4: flood fill from the peak.
     LightRegion out;
@@ -117,29 +126,37 @@ EnvStats measure(const Image& map, const std::vector<std::uint8_t>& mask) {
         if (v > 0.0f) min_positive = std::min(min_positive, v);
     s.dynamic_range_stops = s.max_luminance > 0.0f ? std::log2(s.max_luminance / min_positive) : 0.0f;
 
-    // Sky level: the 95th percentile by solid angle of Y outside the light's region.
-    std::vector<std::pair<float, double>> samples;
-    samples.reserve(y.size());
-    double total = 0.0;
+    // Sky level: the 95th percentile by solid angle of Y outside the light's region, read from a
+    // histogram of log2 Y with 8192 bins over the map's range (bins ≤ 0.4% wide for 40 stops).
+    constexpr int kBins = 8192;
+    const double lo = std::log2(double(min_positive)), hi = std::log2(double(std::max(s.max_luminance, min_positive)));
+    const double span = std::max(hi - lo, 1e-6);
+    std::vector<double> hist(kBins, 0.0);
+    double zero = 0.0, total = 0.0;
     for (int j = 0; j < h; ++j) {
         const double om = texel_solid_angle(j, w, h);
         for (int i = 0; i < w; ++i) {
             const std::size_t k = std::size_t(j) * w + i;
             if (mask[k]) continue;
-            samples.emplace_back(y[k], om);
             total += om;
+            if (!(y[k] > 0.0f)) {
+                zero += om;
+                continue;
+            }
+            hist[std::clamp(int((std::log2(double(y[k])) - lo) / span * kBins), 0, kBins - 1)] += om;
         }
     }
-    std::sort(samples.begin(), samples.end());
-    double acc = 0.0;
-    s.sky_level = samples.empty() ? s.max_luminance : samples.back().first;
-    for (const auto& [v, om] : samples) {
-        acc += om;
-        if (acc >= 0.95 * total) {
-            s.sky_level = v;
-            break;
+    s.sky_level = s.max_luminance;
+    double acc = zero;
+    if (acc >= 0.95 * total) s.sky_level = 0.0f;
+    else
+        for (int b = 0; b < kBins; ++b) {
+            acc += hist[b];
+            if (acc >= 0.95 * total) {
+                s.sky_level = float(std::exp2(lo + (b + 1) * span / kBins)); // the bin's upper edge
+                break;
+            }
         }
-    }
     return s;
 }
 

@@ -32,17 +32,29 @@ glm::vec3 IrradianceSH::irradiance(glm::vec3 n) const {
 namespace detail {
 
 IrradianceSH project_sh(const Image& map, const std::vector<std::uint8_t>& mask) {
+    // Directions of texel centres from per-row and per-column sines and cosines (the convention
+    // of uv_to_direction, separated).
+    const int w = map.width, h = map.height;
+    std::vector<float> cos_phi(w), sin_phi(w);
+    for (int i = 0; i < w; ++i) {
+        const double phi = (double(i) + 0.5) / w * 2.0 * std::numbers::pi - std::numbers::pi;
+        cos_phi[i] = float(std::cos(phi));
+        sin_phi[i] = float(std::sin(phi));
+    }
     std::array<glm::dvec3, 9> acc{};
-    for (int j = 0; j < map.height; ++j) {
-        const double w = texel_solid_angle(j, map.width, map.height);
-        for (int i = 0; i < map.width; ++i) {
-            if (mask[std::size_t(j) * map.width + i]) continue;
-            const glm::vec3 d = uv_to_direction({(i + 0.5f) / map.width, (j + 0.5f) / map.height});
+    for (int j = 0; j < h; ++j) {
+        const double theta = (double(j) + 0.5) / h * std::numbers::pi;
+        const float st = float(std::sin(theta)), ct = float(std::cos(theta));
+        const double om = texel_solid_angle(j, w, h);
+        std::array<glm::dvec3, 9> row{};
+        for (int i = 0; i < w; ++i) {
+            if (mask[std::size_t(j) * w + i]) continue;
             const float* p = map.at(i, j);
             const glm::dvec3 l(p[0], p[1], p[2]);
-            const std::array<float, 9> y = sh_basis(d);
-            for (int k = 0; k < 9; ++k) acc[k] += w * double(y[k]) * l;
+            const std::array<float, 9> y = sh_basis({st * cos_phi[i], ct, st * sin_phi[i]});
+            for (int k = 0; k < 9; ++k) row[k] += double(y[k]) * l;
         }
+        for (int k = 0; k < 9; ++k) acc[k] += om * row[k];
     }
     IrradianceSH sh;
     for (int k = 0; k < 9; ++k) sh.coeffs[k] = glm::vec3(acc[k]);

@@ -43,6 +43,24 @@ class MemoryStream : public Imf::IStream {
     std::uint64_t pos_ = 0;
 };
 
+// OpenEXR writes through this into memory, so EXR output goes through the same atomic write as
+// every other format.
+class MemoryOStream : public Imf::OStream {
+  public:
+    explicit MemoryOStream(std::vector<unsigned char>& out) : Imf::OStream("memory"), out_(out) {}
+    void write(const char c[], int n) override {
+        if (pos_ + std::uint64_t(n) > out_.size()) out_.resize(pos_ + std::uint64_t(n));
+        std::memcpy(out_.data() + pos_, c, std::size_t(n));
+        pos_ += std::uint64_t(n);
+    }
+    std::uint64_t tellp() override { return pos_; }
+    void seekp(std::uint64_t pos) override { pos_ = pos; }
+
+  private:
+    std::vector<unsigned char>& out_;
+    std::uint64_t pos_ = 0;
+};
+
 std::string first_line(const char* what) {
     std::string s(what);
     if (const auto nl = s.find('\n'); nl != std::string::npos) s.resize(nl);
@@ -78,18 +96,19 @@ Image decode_exr(const std::string& path, const std::vector<unsigned char>& byte
     }
 }
 
-void write_exr(const std::string& path, const Image& image, float scale) {
+std::vector<unsigned char> encode_exr(const Image& image, float scale) {
     std::vector<float> data(image.pixels.size());
     for (std::size_t i = 0; i < data.size(); ++i) {
         const bool alpha = image.channels == 4 && i % 4 == 3;
         data[i] = alpha ? image.pixels[i] : image.pixels[i] * scale;
     }
-    AtomicFile file(path);
+    std::vector<unsigned char> bytes;
     try {
         Imf::Header header(image.width, image.height);
         const char* names[4] = {"R", "G", "B", "A"};
         for (int c = 0; c < image.channels; ++c) header.channels().insert(names[c], Imf::Channel(Imf::FLOAT));
-        Imf::OutputFile out(file.temp_path().c_str(), header);
+        MemoryOStream stream(bytes);
+        Imf::OutputFile out(stream, header);
         Imf::FrameBuffer fb;
         const std::size_t xs = sizeof(float) * image.channels, ys = xs * image.width;
         for (int c = 0; c < image.channels; ++c)
@@ -97,9 +116,9 @@ void write_exr(const std::string& path, const Image& image, float scale) {
         out.setFrameBuffer(fb);
         out.writePixels(image.height);
     } catch (const std::exception& e) {
-        throw Error(path + ": cannot write EXR: " + first_line(e.what()));
+        throw Error(std::string("cannot encode EXR: ") + first_line(e.what()));
     }
-    file.commit();
+    return bytes;
 }
 
 } // namespace glance::detail

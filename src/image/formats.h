@@ -39,9 +39,11 @@ std::vector<unsigned char> encode_radiance_hdr(const Image& image, float scale);
 Image decode_pfm(const std::string& path, const std::vector<unsigned char>& bytes, const ImageLimits& limits);
 std::vector<unsigned char> encode_pfm(const Image& image, float scale);
 
+/// 8-bit RGB(A) rows to PNG bytes (libpng, fast zlib level: renders are large and short-lived).
+std::vector<unsigned char> encode_png8(const std::vector<unsigned char>& pixels, int width, int height, int channels);
 Image decode_png(const std::string& path, const std::vector<unsigned char>& bytes, const ImageLimits& limits);
 Image decode_jpeg(const std::string& path, const std::vector<unsigned char>& bytes, const ImageLimits& limits);
 Image decode_exr(const std::string& path, const std::vector<unsigned char>& bytes, const ImageLimits& limits);
-void write_exr(const std::string& path, const Image& image, float scale);
+std::vector<unsigned char> encode_exr(const Image& image, float scale);
 
 } // namespace glance::detail

@@ -39,23 +39,19 @@ bool starts_with(const std::vector<unsigned char>& b, std::string_view magic) {
 }
 
 std::vector<unsigned char> encode_png(const Image& image, const WriteOptions& options) {
+    // sRGB encoding through a 2^16-entry table over [0, 1] after the tone map: the curve is
+    // steepest at 0 (12.92 · 255 codes per unit), where a step of 2^-16 is 0.05 of a code.
+    constexpr int kSteps = 1 << 16;
     const float scale = std::exp2(options.exposure);
+    std::vector<unsigned char> to_code(kSteps + 1);
+    for (int i = 0; i <= kSteps; ++i) to_code[i] = static_cast<unsigned char>(std::lround(linear_to_srgb(float(i) / kSteps) * 255.0f));
     std::vector<unsigned char> rgba(image.pixels.size());
     for (std::size_t i = 0; i < rgba.size(); ++i) {
         const bool alpha = image.channels == 4 && i % 4 == 3;
-        const float v = alpha ? std::clamp(image.pixels[i], 0.0f, 1.0f)
-                              : linear_to_srgb(tone_map(image.pixels[i] * scale, options.tone_map));
-        rgba[i] = static_cast<unsigned char>(std::lround(v * 255.0f));
+        const float v = alpha ? image.pixels[i] : tone_map(image.pixels[i] * scale, options.tone_map);
+        rgba[i] = to_code[std::size_t(std::lround(std::clamp(v, 0.0f, 1.0f) * float(kSteps)))];
     }
-    std::vector<unsigned char> out;
-    const auto sink = [](void* ctx, void* data, int size) {
-        auto* o = static_cast<std::vector<unsigned char>*>(ctx);
-        o->insert(o->end(), static_cast<unsigned char*>(data), static_cast<unsigned char*>(data) + size);
-    };
-    if (!stbi_write_png_to_func(sink, &out, image.width, image.height, image.channels, rgba.data(),
-                                image.width * image.channels))
-        throw Error("cannot encode PNG");
-    return out;
+    return detail::encode_png8(rgba, image.width, image.height, image.channels);
 }
 
 } // namespace
@@ -93,15 +89,22 @@ void check_writable(const std::string& path) {
     detail::AtomicFile probe(path); // creates and removes a temporary file beside the target
 }
 
-void write_image(const std::string& path, const Image& image, const WriteOptions& options) {
+std::vector<unsigned char> encode_image(ImageFormat format, const Image& image, const WriteOptions& options) {
     if (!std::isfinite(options.exposure)) throw Error("--exposure: must be a finite number");
     const float scale = std::exp2(options.exposure);
-    switch (format_from_path(path)) {
-    case ImageFormat::Png: detail::write_file_atomic(path, encode_png(image, options)); break;
-    case ImageFormat::Exr: detail::write_exr(path, image, scale); break;
-    case ImageFormat::Hdr: detail::write_file_atomic(path, detail::encode_radiance_hdr(image, scale)); break;
-    case ImageFormat::Pfm: detail::write_file_atomic(path, detail::encode_pfm(image, scale)); break;
+    switch (format) {
+    case ImageFormat::Png: return encode_png(image, options);
+    case ImageFormat::Exr: return detail::encode_exr(image, scale);
+    case ImageFormat::Hdr: return detail::encode_radiance_hdr(image, scale);
+    case ImageFormat::Pfm: return detail::encode_pfm(image, scale);
     }
+    return {};
+}
+
+void write_file(const std::string& path, const std::vector<unsigned char>& bytes) { detail::write_file_atomic(path, bytes); }
+
+void write_image(const std::string& path, const Image& image, const WriteOptions& options) {
+    write_file(path, encode_image(format_from_path(path), image, options));
 }
 
 } // namespace glance

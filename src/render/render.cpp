@@ -175,7 +175,7 @@ void build(const Scene& scene, SceneAccel::Impl* es) {
     if (!es->device) throw Error("cannot create the Embree device");
     rtcSetDeviceErrorFunction(es->device, embree_error, nullptr);
     es->scene = rtcNewScene(es->device);
-    rtcSetSceneBuildQuality(es->scene, RTC_BUILD_QUALITY_HIGH);
+    rtcSetSceneBuildQuality(es->scene, RTC_BUILD_QUALITY_MEDIUM);
     unsigned id = 0;
     for (const Mesh& mesh : scene.meshes) {
         RTCGeometry g = rtcNewGeometry(es->device, RTC_GEOMETRY_TYPE_TRIANGLE);
