@@ -240,3 +240,11 @@ TEST(SceneBadInput, ModelsTooLargeForMemoryAreRefused) {
         EXPECT_NE(std::string(e.what()).find("more than this machine has"), std::string::npos);
     }
 }
+
+TEST(ObjBadInput, ZeroLengthNormalsAreRecomputedAndCounted) {
+    test::ScratchDir dir;
+    test::write_bytes(dir / "z.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 0\nvn 0 0 1\nf 1//1 2//2 3//2\n");
+    const glance::Scene s = glance::load_scene(dir / "z.obj");
+    EXPECT_GT(s.report.repaired_normals, 0);
+    for (const glm::vec3 n : s.meshes[0].normals) EXPECT_NEAR(std::abs(n.z), 1.0f, 1e-6);
+}

@@ -1,0 +1,179 @@
+#!/usr/bin/env bash
+# The render benchmark (bench/README.md): glance on the standard scene and its variants, whole
+# process and per stage, against the Embree floor (the same primary and shadow rays traced with
+# no shading and no output), and the peers on the standard scene when --peers is given.
+#
+#   bench/render.sh [--runs N] [--peers] [--build DIR] [--data DIR]
+#
+# Prints Markdown tables on stdout. Needs ../shared/data (meshes and maps). Medians of N runs
+# (default 5); spreads as min-max. Timing uses bash's EPOCHREALTIME and GNU time for peak memory.
+set -euo pipefail
+here=$(cd "$(dirname "$0")/.." && pwd)
+runs=5 peers=0 build="$here/build" data="$here/../shared/data"
+while [ $# -gt 0 ]; do
+  case $1 in
+    --runs) runs=$2; shift 2 ;;
+    --peers) peers=1; shift ;;
+    --build) build=$2; shift 2 ;;
+    --data) data=$2; shift 2 ;;
+    *) echo "usage: bench/render.sh [--runs N] [--peers] [--build DIR] [--data DIR]" >&2; exit 2 ;;
+  esac
+done
+glance="$build/glance"
+[ -x "$glance" ] || { echo "bench/render.sh: build glance first ($glance not found)" >&2; exit 1; }
+[ -f "$data/mesh/bunny.obj" ] || { echo "bench/render.sh: no $data/mesh/bunny.obj" >&2; exit 1; }
+command -v /usr/bin/time >/dev/null || { echo "bench/render.sh: needs GNU time (apt-get install time)" >&2; exit 1; }
+work=$(mktemp -d)
+# BENCH_KEEP=DIR keeps every program's image there, to look at.
+trap '[ -n "${BENCH_KEEP:-}" ] && mkdir -p "$BENCH_KEEP" && cp "$work"/*.png "$BENCH_KEEP"/; rm -rf "$work"' EXIT
+
+# median, min and max of numbers on stdin
+stats() { sort -g | awk '{v[NR]=$1} END {m=(NR%2)?v[(NR+1)/2]:(v[NR/2]+v[NR/2+1])/2; printf "%.3f %.3f %.3f\n", m, v[1], v[NR]}'; }
+
+# time_cmd NAME CMD...: runs CMD $runs times (after one warm-up); leaves wall seconds in
+# $work/NAME.wall, peak KiB in $work/NAME.rss and stderr of the last run in $work/NAME.err.
+time_cmd() {
+  local name=$1; shift
+  "$@" >/dev/null 2>"$work/$name.err" || { echo "bench/render.sh: $name failed:" >&2; tail -5 "$work/$name.err" >&2; exit 1; }
+  : >"$work/$name.wall"; : >"$work/$name.rss"; : >"$work/$name.stages"
+  for _ in $(seq "$runs"); do
+    local t0=$EPOCHREALTIME
+    /usr/bin/time -f "%M" -o "$work/$name.mem" "$@" >/dev/null 2>"$work/$name.err"
+    local t1=$EPOCHREALTIME
+    echo "$t1 - $t0" | bc -l >>"$work/$name.wall"
+    cat "$work/$name.mem" >>"$work/$name.rss"
+    grep '^timings:' "$work/$name.err" >>"$work/$name.stages" || true
+  done
+}
+stage() { # stage NAME KEY: median of a --timings key over the runs
+  sed -n "s/.*\"$2\": \([0-9.]*\).*/\1/p" "$work/$1.stages" | stats | cut -d' ' -f1
+}
+median() { stats <"$work/$1.wall" | cut -d' ' -f1; }
+spread() { stats <"$work/$1.wall" | awk '{print $2 "-" $3}'; }
+peak_mib() { sort -n "$work/$1.rss" | tail -1 | awk '{printf "%.0f", $1/1024}'; }
+
+std_args=(render "$data/mesh/bunny.obj" --env "$data/env/city.hdr" --camera-pos 0,0,5 --look-at 0,0,0 --up 0,1,0
+          --fov 30 --size 1024x1024 --spp 1 --blend schlick --ior 1.5 --shadows --quiet)
+declare -A scene_args=(
+  [standard]="${std_args[*]}"
+  [hd-4spp]="$(echo "${std_args[*]}" | sed 's/--size 1024x1024 --spp 1/--size 1920x1080 --spp 4/')"
+  [dragon]="render $data/mesh/dragon.obj --env $data/env/city.hdr --fov 30 --size 1024x1024 --spp 1 --blend schlick --ior 1.5 --shadows --quiet"
+  [teapot-default]="render --quiet"
+)
+echo "## glance, $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), medians of $runs runs"
+echo
+echo "| scene | whole process s (spread) | peak MiB | load mesh | load map | BVH | render | encode+write | floor (trace only) | render / floor | Mpx/s (render) | Mpx/s (whole) |"
+echo "|---|---|---|---|---|---|---|---|---|---|---|---|"
+for scene in standard hd-4spp dragon teapot-default; do
+  read -r -a args <<<"${scene_args[$scene]}"
+  time_cmd "$scene" "$glance" "${args[@]}" --timings -o "$work/$scene.png"
+  time_cmd "$scene-floor" "$glance" "${args[@]}" --timings --trace-only
+  mpx=$(sed -n 's/.*"megapixels": \([0-9.]*\).*/\1/p' "$work/$scene.stages" | head -1)
+  render=$(stage "$scene" render) floor=$(stage "$scene-floor" trace)
+  ew=$(echo "$(stage "$scene" encode) + $(stage "$scene" write)" | bc -l)
+  printf "| %s | %s (%s) | %s | %s | %s | %s | %s | %.3f | %s | %.2f | %.1f | %.1f |\n" "$scene" "$(median "$scene")" "$(spread "$scene")" \
+    "$(peak_mib "$scene")" "$(stage "$scene" load_model)" "$(stage "$scene" load_env)" "$(stage "$scene" bvh)" "$render" "$ew" \
+    "$floor" "$(echo "$render / $floor" | bc -l)" "$(echo "$mpx / $render" | bc -l)" "$(echo "$mpx / $(median "$scene")" | bc -l)"
+done
+echo
+echo "Stage times are seconds (medians). The floor traces the same primary and shadow rays as the render"
+echo "(rtcIntersect1M / rtcOccluded1M per 16x16 tile, all threads) and does nothing else."
+
+[ "$peers" = 1 ] || exit 0
+
+# ---- peers on the standard scene -------------------------------------------------------------
+light=$("$glance" info "$data/env/city.hdr" --json | tr -d '\n ' | sed -n 's/.*"light":{"direction":\[\([^]]*\)\].*/\1/p')
+IFS=, read -r lx ly lz <<<"$light"
+
+# POV-Ray: the mesh as mesh2 with smooth normals (z mirrored: POV-Ray is left-handed).
+awk -v out="$work/bunny.inc" '
+  $1=="v" {n++; x[n]=$2; y[n]=$3; z[n]=-$4}
+  $1=="f" {m++; split($2,a,"/"); split($3,b,"/"); split($4,c,"/"); A[m]=a[1]; B[m]=b[1]; C[m]=c[1]
+           ux=x[b[1]]-x[a[1]]; uy=y[b[1]]-y[a[1]]; uz=z[b[1]]-z[a[1]]; vx=x[c[1]]-x[a[1]]; vy=y[c[1]]-y[a[1]]; vz=z[c[1]]-z[a[1]]
+           nx=uy*vz-uz*vy; ny=uz*vx-ux*vz; nz=ux*vy-uy*vx
+           for (k in tmp) delete tmp[k]
+           NX[a[1]]+=nx; NY[a[1]]+=ny; NZ[a[1]]+=nz; NX[b[1]]+=nx; NY[b[1]]+=ny; NZ[b[1]]+=nz; NX[c[1]]+=nx; NY[c[1]]+=ny; NZ[c[1]]+=nz}
+  END {
+    print "mesh2 {" > out
+    printf "vertex_vectors { %d", n > out; for (i=1;i<=n;i++) printf ",<%s,%s,%s>", x[i], y[i], z[i] > out; print "}" > out
+    printf "normal_vectors { %d", n > out
+    for (i=1;i<=n;i++) { l=sqrt(NX[i]^2+NY[i]^2+NZ[i]^2); if (l==0) l=1; printf ",<%g,%g,%g>", NX[i]/l, NY[i]/l, NZ[i]/l > out }
+    print "}" > out
+    printf "face_indices { %d", m > out; for (i=1;i<=m;i++) printf ",<%d,%d,%d>", A[i]-1, B[i]-1, C[i]-1 > out; print "}" > out
+    print "}" > out }' "$data/mesh/bunny.obj"
+cat >"$work/standard.pov" <<POV
+#version 3.7;
+global_settings { assumed_gamma 1.0 }
+camera { perspective location <0,0,-5> up y right x*image_width/image_height look_at <0,0,0> angle 30 }
+sky_sphere { pigment { image_map { hdr "$data/env/city.hdr" map_type 1 interpolate 2 } } scale <-1,1,1> }
+light_source { <$lx,$ly,$(echo "-1 * $lz" | bc -l)>*1000 color rgb <3.04,2.80,1.95>/pi parallel point_at <0,0,0> }
+object { #include "$work/bunny.inc"
+  texture { pigment { rgb <0.30,0.05,0.035> } finish { diffuse 1 specular 0.5 roughness 1/80 reflection { 0, 1 fresnel on } conserve_energy } }
+  interior { ior 1.5 } }
+POV
+printf 'camera { location <0,0,-5> look_at <0,0,0> }\nsphere { <0,0,0>, 1 pigment { rgb 1 } }\n' >"$work/trivial.pov"
+pov=(povray -D -A +FN +W1024 +H1024 "+WT$(nproc)" -GA)
+
+f3d=(xvfb-run -a f3d --geometry-only --resolution=1024,1024 --camera-position=0,0,5 --camera-focal-point=0,0,0
+     --camera-view-up=0,1,0 --camera-view-angle=30)
+blender_py="$work/cycles.py"
+cat >"$blender_py" <<PY
+import bpy, sys, math
+argv = sys.argv[sys.argv.index("--") + 1:]
+mesh, hdr, out, size = argv[0], argv[1], argv[2], int(argv[3])
+bpy.ops.wm.read_factory_settings(use_empty=True)
+scene = bpy.context.scene
+scene.render.engine = 'CYCLES'
+scene.cycles.samples = 1
+scene.cycles.device = 'CPU'
+scene.cycles.use_denoising = False
+scene.render.resolution_x = scene.render.resolution_y = size
+scene.render.resolution_percentage = 100
+scene.render.image_settings.file_format = 'PNG'
+scene.render.filepath = out
+if mesh != "none":
+    bpy.ops.import_scene.obj(filepath=mesh, axis_forward='-Z', axis_up='Y')
+    for o in bpy.context.selected_objects:
+        bpy.ops.object.shade_smooth()
+        m = bpy.data.materials.new("glass"); m.use_nodes = True
+        p = m.node_tree.nodes["Principled BSDF"]; p.inputs["Base Color"].default_value = (0.30, 0.05, 0.035, 1); p.inputs["IOR"].default_value = 1.5
+        o.data.materials.clear(); o.data.materials.append(m); o.active_material = m
+world = bpy.data.worlds.new("w"); world.use_nodes = True; scene.world = world
+env = world.node_tree.nodes.new("ShaderNodeTexEnvironment"); env.image = bpy.data.images.load(hdr)
+world.node_tree.links.new(env.outputs["Color"], world.node_tree.nodes["Background"].inputs["Color"])
+cam = bpy.data.objects.new("cam", bpy.data.cameras.new("cam")); scene.collection.objects.link(cam); scene.camera = cam
+cam.location = (0, -5, 0); cam.rotation_euler = (math.pi / 2, 0, 0); cam.data.angle = math.radians(30)
+bpy.ops.render.render(write_still=True)
+PY
+
+echo
+echo "## Peers on the standard scene (same machine, same run)"
+echo
+echo "| renderer | whole process s (spread) | trivial scene s | per frame s | glance whole-process ratio | glance per-frame ratio |"
+echo "|---|---|---|---|---|---|"
+time_cmd trivial-glance "$glance" render sphere --size 16x16 --spp 1 --quiet -o "$work/t.png"
+g_whole=$(median standard); g_frame=$(echo "$g_whole - $(median trivial-glance)" | bc -l)
+printf "| glance | %s (%s) | %s | %.3f | 1 | 1 |\n" "$g_whole" "$(spread standard)" "$(median trivial-glance)" "$g_frame"
+peer_row() { # NAME
+  local whole triv frame
+  whole=$(median "$1"); triv=$(median "$1-trivial"); frame=$(echo "$whole - $triv" | bc -l)
+  printf "| %s | %s (%s) | %s | %.3f | %.1fx faster | %.1fx faster |\n" "$1" "$whole" "$(spread "$1")" "$triv" "$frame" \
+    "$(echo "$whole / $g_whole" | bc -l)" "$(echo "$frame / $g_frame" | bc -l)"
+}
+if command -v povray >/dev/null; then
+  (cd "$work" && time_cmd povray "${pov[@]}" "+I$work/standard.pov" "+O$work/pov.png" && time_cmd povray-trivial "${pov[@]}" +W16 +H16 "+I$work/trivial.pov" "+O$work/pt.png")
+  peer_row povray
+fi
+if command -v f3d >/dev/null && command -v xvfb-run >/dev/null; then
+  time_cmd f3d "${f3d[@]}" --hdri="$data/env/city.hdr" --output="$work/f3d.png" "$data/mesh/bunny.obj"
+  printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n' >"$work/tri.obj"
+  time_cmd f3d-trivial "${f3d[@]}" --resolution=16,16 --output="$work/f3dt.png" "$work/tri.obj"
+  peer_row f3d
+fi
+if command -v blender >/dev/null; then
+  time_cmd cycles blender -b --python "$blender_py" -- "$data/mesh/bunny.obj" "$data/env/city.hdr" "$work/cy.png" 1024
+  time_cmd cycles-trivial blender -b --python "$blender_py" -- none "$data/env/city.hdr" "$work/cyt.png" 16
+  peer_row cycles
+fi
+echo
+echo "Per frame = whole process minus the same program's start-up on a trivial scene."
