@@ -32,6 +32,9 @@ pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)
 pkg_check_modules(TURBOJPEG REQUIRED IMPORTED_TARGET libturbojpeg)
 
 set(GLANCE_WARNINGS -Wall -Wextra -Wpedantic -Wshadow)
+# glance never reads errno or floating-point exception flags; without these promises the
+# compiler will not vectorise sqrt or if-convert selects (include/glance/fresnel.h, batch forms).
+add_compile_options(-fno-math-errno -fno-trapping-math)
 if(GLANCE_WERROR)
   list(APPEND GLANCE_WARNINGS -Werror)
 endif()

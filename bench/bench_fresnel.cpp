@@ -36,6 +36,28 @@ void SchlickDielectric(benchmark::State& s) { run(s, [](float c) { return fr::sc
 void Exact(benchmark::State& s) { run(s, [](float c) { return fr::dielectric(c, 1.5f); }); }
 void CookTorrance(benchmark::State& s) { run(s, [](float c) { return fr::cook_torrance(c, 1.5f); }); }
 void Conductor(benchmark::State& s) { run(s, [](float c) { return fr::conductor(c, 0.35f, 2.714f); }); }
+void SchlickBatch(benchmark::State& state) {
+    const std::vector<float> c = cosines();
+    std::vector<float> out(kN);
+    for (auto _ : state) {
+        fr::schlick_batch(c.data(), 0.04f, out.data(), out.size());
+        benchmark::DoNotOptimize(out.data());
+        benchmark::ClobberMemory();
+    }
+    state.SetItemsProcessed(state.iterations() * kN);
+}
+void ExactBatch(benchmark::State& state) {
+    const std::vector<float> c = cosines();
+    std::vector<float> out(kN);
+    for (auto _ : state) {
+        fr::dielectric_batch(c.data(), 1.5f, out.data(), out.size());
+        benchmark::DoNotOptimize(out.data());
+        benchmark::ClobberMemory();
+    }
+    state.SetItemsProcessed(state.iterations() * kN);
+}
+BENCHMARK(SchlickBatch);
+BENCHMARK(ExactBatch);
 BENCHMARK(Schlick);
 BENCHMARK(SchlickDielectric);
 BENCHMARK(Exact);
@@ -52,10 +74,12 @@ class RatioReporter : public benchmark::ConsoleReporter {
     }
     void Finalize() override {
         ConsoleReporter::Finalize();
-        const auto base = ns_.find("Schlick");
+        const auto base = ns_.find("Schlick"), batch = ns_.find("SchlickBatch");
         if (base == ns_.end()) return;
-        std::printf("\nper element, ratio to Schlick (same run):\n");
+        std::printf("\nper element, ratio to scalar Schlick (same run):\n");
         for (const auto& [name, ns] : ns_) std::printf("  %-20s %7.3f ns  %5.2fx\n", name.c_str(), ns, ns / base->second);
+        if (batch != ns_.end() && ns_.count("ExactBatch"))
+            std::printf("exact batch / Schlick batch: %.2fx\n", ns_["ExactBatch"] / batch->second);
     }
 
   private:

@@ -16,7 +16,9 @@
 // branches are on edge cases (TIR, eta = 1) that a batch version turns into masks.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
+#include <cstddef>
 
 namespace glance::fresnel {
 
@@ -177,6 +179,44 @@ template <class T> inline T conductor(T cos_i, T eta, T k) {
 /// Reflectance at normal incidence of a conductor: ((eta − 1)² + k²) / ((eta + 1)² + k²).
 template <class T> constexpr T conductor_f0(T eta, T k) {
     return ((eta - T(1)) * (eta - T(1)) + k * k) / ((eta + T(1)) * (eta + T(1)) + k * k);
+}
+
+// ---- Batch forms -------------------------------------------------------------------------
+// The same physics over arrays, written without branches (TIR and clamping are selects) so the
+// compiler vectorises the loops (GCC 12 -O3 reports "loop vectorized using 16 byte vectors" for
+// both with -fno-math-errno -fno-trapping-math, which glance builds with; bench/bench_fresnel.cpp
+// times them). Cosines are
+// taken as light arriving from the outside (cos_i clamped to [0, 1]); eta is one index for all.
+
+/// out[i] = dielectric(cos_i[i], eta), exact unpolarized, TIR included.
+template <class T> inline void dielectric_batch(const T* __restrict cos_i, T eta, T* __restrict out, std::size_t n) {
+    using std::max;
+    using std::min;
+    using std::sqrt;
+    if (eta == T(1)) { // index-matched: no interface, as dielectric()
+        for (std::size_t i = 0; i < n; ++i) out[i] = T(0);
+        return;
+    }
+    const T inv_eta2 = T(1) / (eta * eta);
+    const T tiny = T(1e-30); // keeps 0/0 out of the TIR lanes, which are overwritten below
+    for (std::size_t i = 0; i < n; ++i) {
+        const T c = min(max(cos_i[i], T(0)), T(1));
+        const T sin2_t = (T(1) - c * c) * inv_eta2;
+        const T ct = sqrt(max(T(1) - sin2_t, T(0)));
+        // r_s = a/b and r_p = d/e over one division: (a²e² + d²b²) / (2 b²e²).
+        const T a = c - eta * ct, b = c + eta * ct, d = eta * c - ct, e = eta * c + ct;
+        const T b2 = b * b, e2 = e * e;
+        const T f = (a * a * e2 + d * d * b2) / max(T(2) * b2 * e2, tiny);
+        const T tir = T(sin2_t >= T(1)); // 1 past the critical angle
+        out[i] = f + tir * (T(1) - f);
+    }
+}
+
+/// out[i] = schlick(f0, cos_i[i]).
+template <class T> inline void schlick_batch(const T* __restrict cos_i, T f0, T* __restrict out, std::size_t n) {
+    using std::max;
+    using std::min;
+    for (std::size_t i = 0; i < n; ++i) out[i] = schlick(f0, min(max(cos_i[i], T(0)), T(1)));
 }
 
 } // namespace glance::fresnel

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 namespace fr = glance::fresnel;
 
@@ -220,4 +221,15 @@ TEST(Fresnel, FloatInstantiationTracksDouble) {
         EXPECT_NEAR(fr::cook_torrance(c, 1.5f), fr::dielectric(double(c), 1.5), 1e-5);
         EXPECT_NEAR(fr::conductor(c, 0.35f, 2.714f), fr::conductor(double(c), 0.35, 2.714), 1e-5);
     }
+}
+
+TEST(Fresnel, BatchFormsEqualTheScalarOnes) {
+    std::vector<float> c(1001), exact(1001), schlick(1001);
+    for (int i = 0; i <= 1000; ++i) c[i] = float(i) / 1000.0f;
+    for (float eta : {1.5f, 1.333f, 1.0f / 1.5f, 1.0f}) {
+        fr::dielectric_batch(c.data(), eta, exact.data(), c.size());
+        for (int i = 0; i <= 1000; ++i) EXPECT_NEAR(exact[i], fr::dielectric(c[i], eta), 1e-5f) << eta << " " << c[i]; // float rounding, steep near TIR
+    }
+    fr::schlick_batch(c.data(), 0.04f, schlick.data(), c.size());
+    for (int i = 0; i <= 1000; ++i) EXPECT_FLOAT_EQ(schlick[i], fr::schlick(0.04f, c[i]));
 }
