@@ -36,25 +36,21 @@ void SchlickDielectric(benchmark::State& s) { run(s, [](float c) { return fr::sc
 void Exact(benchmark::State& s) { run(s, [](float c) { return fr::dielectric(c, 1.5f); }); }
 void CookTorrance(benchmark::State& s) { run(s, [](float c) { return fr::cook_torrance(c, 1.5f); }); }
 void Conductor(benchmark::State& s) { run(s, [](float c) { return fr::conductor(c, 0.35f, 2.714f); }); }
-void SchlickBatch(benchmark::State& state) {
+template <class Fn> void run_batch(benchmark::State& state, Fn batch) {
     const std::vector<float> c = cosines();
     std::vector<float> out(kN);
     for (auto _ : state) {
-        fr::schlick_batch(c.data(), 0.04f, out.data(), out.size());
+        batch(c.data(), out.data(), out.size());
         benchmark::DoNotOptimize(out.data());
         benchmark::ClobberMemory();
     }
     state.SetItemsProcessed(state.iterations() * kN);
 }
-void ExactBatch(benchmark::State& state) {
-    const std::vector<float> c = cosines();
-    std::vector<float> out(kN);
-    for (auto _ : state) {
-        fr::dielectric_batch(c.data(), 1.5f, out.data(), out.size());
-        benchmark::DoNotOptimize(out.data());
-        benchmark::ClobberMemory();
-    }
-    state.SetItemsProcessed(state.iterations() * kN);
+void SchlickBatch(benchmark::State& s) {
+    run_batch(s, [](const float* c, float* out, std::size_t n) { fr::schlick_batch(c, 0.04f, out, n); });
+}
+void ExactBatch(benchmark::State& s) {
+    run_batch(s, [](const float* c, float* out, std::size_t n) { fr::dielectric_batch(c, 1.5f, out, n); });
 }
 BENCHMARK(SchlickBatch);
 BENCHMARK(ExactBatch);

@@ -1,6 +1,8 @@
 // Helpers shared by the tests: scratch folders, files, and running the glance program.
 #pragma once
 
+#include <glance/error.h>
+
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -62,6 +64,16 @@ inline RunResult run_glance(const std::string& args, const std::string& cwd = ".
     fs::remove(base.string() + ".out");
     fs::remove(base.string() + ".err");
     return r;
+}
+
+/// The message of the glance::Error that fn throws, or "" if it throws none.
+template <class Fn> std::string error_of(Fn&& fn) {
+    try {
+        fn();
+    } catch (const glance::Error& e) {
+        return e.what();
+    }
+    return "";
 }
 
 inline std::string shared_data(const std::string& rel) { return std::string(GLANCE_SHARED_DATA) + "/" + rel; }

@@ -61,11 +61,6 @@ class MemoryOStream : public Imf::OStream {
     std::uint64_t pos_ = 0;
 };
 
-std::string first_line(const char* what) {
-    std::string s(what);
-    if (const auto nl = s.find('\n'); nl != std::string::npos) s.resize(nl);
-    return s;
-}
 } // namespace
 
 Image decode_exr(const std::string& path, const std::vector<unsigned char>& bytes, const ImageLimits& limits) {

@@ -187,12 +187,6 @@ bool no_read(std::vector<unsigned char>*, std::string* err, const std::string& p
 }
 bool no_write(std::string*, const std::string&, const std::vector<unsigned char>&, void*) { return false; }
 
-std::string first_line(const std::string& s) {
-    std::string t = s;
-    while (!t.empty() && (t.back() == '\n' || t.back() == '\r')) t.pop_back();
-    const auto nl = t.find_first_of("\r\n");
-    return nl == std::string::npos ? t : t.substr(0, nl);
-}
 
 } // namespace
 

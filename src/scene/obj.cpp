@@ -40,10 +40,6 @@ std::string used_statements(const std::string& text) {
     return out;
 }
 
-std::string first_line(const std::string& s) {
-    const auto nl = s.find_first_of("\r\n");
-    return nl == std::string::npos ? s : s.substr(0, nl);
-}
 } // namespace
 
 Scene load_obj(const std::string& path) {

@@ -24,14 +24,6 @@ Image gradient(int w, int h, int channels = 3) {
     return img;
 }
 
-template <class Fn> std::string error_of(Fn&& fn) {
-    try {
-        fn();
-    } catch (const glance::Error& e) {
-        return e.what();
-    }
-    return "";
-}
 } // namespace
 
 TEST(Image, PfmRoundTripIsExactAndBottomUp) {
@@ -128,11 +120,11 @@ TEST(Image, ToneMapsAreMonotoneAndBounded) {
 }
 
 TEST(Image, UnknownOutputExtensionIsRefused) {
-    EXPECT_NE(error_of([] { glance::format_from_path("x.tiff"); }).find("unknown output type"), std::string::npos);
+    EXPECT_NE(test::error_of([] { glance::format_from_path("x.tiff"); }).find("unknown output type"), std::string::npos);
 }
 
 TEST(ImageBadInput, MissingFileNamesTheFile) {
-    const std::string e = error_of([] { glance::load_image("/nonexistent/map.hdr"); });
+    const std::string e = test::error_of([] { glance::load_image("/nonexistent/map.hdr"); });
     EXPECT_NE(e.find("/nonexistent/map.hdr"), std::string::npos) << e;
 }
 
@@ -140,8 +132,8 @@ TEST(ImageBadInput, EmptyAndUnknownFiles) {
     test::ScratchDir dir;
     test::write_bytes(dir / "empty.hdr", "");
     test::write_bytes(dir / "text.png", "hello, world");
-    EXPECT_NE(error_of([&] { glance::load_image(dir / "empty.hdr"); }).find("empty"), std::string::npos);
-    EXPECT_NE(error_of([&] { glance::load_image(dir / "text.png"); }).find("unknown image format"), std::string::npos);
+    EXPECT_NE(test::error_of([&] { glance::load_image(dir / "empty.hdr"); }).find("empty"), std::string::npos);
+    EXPECT_NE(test::error_of([&] { glance::load_image(dir / "text.png"); }).find("unknown image format"), std::string::npos);
 }
 
 TEST(ImageBadInput, TruncatedRadianceHdrSaysWhere) {
@@ -149,12 +141,12 @@ TEST(ImageBadInput, TruncatedRadianceHdrSaysWhere) {
     glance::write_image(dir / "a.hdr", gradient(64, 32));
     const std::string bytes = test::read_bytes(dir / "a.hdr");
     test::write_bytes(dir / "cut.hdr", bytes.substr(0, bytes.size() / 2));
-    const std::string e = error_of([&] { glance::load_image(dir / "cut.hdr"); });
+    const std::string e = test::error_of([&] { glance::load_image(dir / "cut.hdr"); });
     EXPECT_NE(e.find("truncated at scanline"), std::string::npos) << e;
     test::write_bytes(dir / "head.hdr", "#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n");
-    EXPECT_NE(error_of([&] { glance::load_image(dir / "head.hdr"); }).find("truncated Radiance header"), std::string::npos);
+    EXPECT_NE(test::error_of([&] { glance::load_image(dir / "head.hdr"); }).find("truncated Radiance header"), std::string::npos);
     test::write_bytes(dir / "xyze.hdr", "#?RADIANCE\nFORMAT=32-bit_rle_xyze\n\n-Y 1 +X 1\nabcd");
-    EXPECT_NE(error_of([&] { glance::load_image(dir / "xyze.hdr"); }).find("unsupported"), std::string::npos);
+    EXPECT_NE(test::error_of([&] { glance::load_image(dir / "xyze.hdr"); }).find("unsupported"), std::string::npos);
 }
 
 TEST(ImageBadInput, AbsurdSizesAreRefusedBeforeAllocation) {
@@ -162,15 +154,15 @@ TEST(ImageBadInput, AbsurdSizesAreRefusedBeforeAllocation) {
     test::write_bytes(dir / "huge.hdr", "#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 2000000000 +X 2000000000\n");
     test::write_bytes(dir / "huge.pfm", "PF\n100000 100000\n-1.0\n");
     test::write_bytes(dir / "neg.pfm", "PF\n-4 4\n-1.0\n");
-    EXPECT_NE(error_of([&] { glance::load_image(dir / "huge.hdr"); }).find("exceeds the limit"), std::string::npos);
-    EXPECT_NE(error_of([&] { glance::load_image(dir / "huge.pfm"); }).find("exceeds the limit"), std::string::npos);
-    EXPECT_NE(error_of([&] { glance::load_image(dir / "neg.pfm"); }).find("invalid image size"), std::string::npos);
+    EXPECT_NE(test::error_of([&] { glance::load_image(dir / "huge.hdr"); }).find("exceeds the limit"), std::string::npos);
+    EXPECT_NE(test::error_of([&] { glance::load_image(dir / "huge.pfm"); }).find("exceeds the limit"), std::string::npos);
+    EXPECT_NE(test::error_of([&] { glance::load_image(dir / "neg.pfm"); }).find("invalid image size"), std::string::npos);
 }
 
 TEST(ImageBadInput, TruncatedPfm) {
     test::ScratchDir dir;
     test::write_bytes(dir / "cut.pfm", "PF\n4 4\n-1.0\n0123456789");
-    EXPECT_NE(error_of([&] { glance::load_image(dir / "cut.pfm"); }).find("truncated PFM"), std::string::npos);
+    EXPECT_NE(test::error_of([&] { glance::load_image(dir / "cut.pfm"); }).find("truncated PFM"), std::string::npos);
 }
 
 TEST(ImageBadInput, CorruptExrAndPng) {
@@ -179,12 +171,12 @@ TEST(ImageBadInput, CorruptExrAndPng) {
     const std::string exr = test::read_bytes(dir / "a.exr");
     test::write_bytes(dir / "cut.exr", exr.substr(0, exr.size() / 2));
     test::write_bytes(dir / "junk.exr", std::string("\x76\x2f\x31\x01", 4) + std::string(200, '\x7f'));
-    EXPECT_NE(error_of([&] { glance::load_image(dir / "cut.exr"); }).find("cut.exr"), std::string::npos);
-    EXPECT_NE(error_of([&] { glance::load_image(dir / "junk.exr"); }).find("cannot read EXR"), std::string::npos);
+    EXPECT_NE(test::error_of([&] { glance::load_image(dir / "cut.exr"); }).find("cut.exr"), std::string::npos);
+    EXPECT_NE(test::error_of([&] { glance::load_image(dir / "junk.exr"); }).find("cannot read EXR"), std::string::npos);
     test::write_bytes(dir / "junk.png", "\x89PNG\r\n\x1a\n garbage garbage");
     test::write_bytes(dir / "junk.jpg", "\xff\xd8\xff garbage");
-    EXPECT_NE(error_of([&] { glance::load_image(dir / "junk.png"); }).find("junk.png"), std::string::npos);
-    EXPECT_NE(error_of([&] { glance::load_image(dir / "junk.jpg"); }).find("junk.jpg"), std::string::npos);
+    EXPECT_NE(test::error_of([&] { glance::load_image(dir / "junk.png"); }).find("junk.png"), std::string::npos);
+    EXPECT_NE(test::error_of([&] { glance::load_image(dir / "junk.jpg"); }).find("junk.jpg"), std::string::npos);
 }
 
 TEST(ImageWrite, FailedWriteLeavesNothingBehind) {
@@ -238,5 +230,5 @@ TEST(ImageBadInput, TruncatedJpegIsAnError) {
     test::write_bytes(dir / "whole.jpg", jpg);
     EXPECT_EQ(glance::load_image(dir / "whole.jpg").width, 16);
     test::write_bytes(dir / "cut.jpg", jpg.substr(0, jpg.size() * 2 / 3));
-    EXPECT_NE(error_of([&] { glance::load_image(dir / "cut.jpg"); }).find("JPEG"), std::string::npos);
+    EXPECT_NE(test::error_of([&] { glance::load_image(dir / "cut.jpg"); }).find("JPEG"), std::string::npos);
 }

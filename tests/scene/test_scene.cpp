@@ -11,14 +11,6 @@
 #include <numbers>
 
 namespace {
-template <class Fn> std::string error_of(Fn&& fn) {
-    try {
-        fn();
-    } catch (const glance::Error& e) {
-        return e.what();
-    }
-    return "";
-}
 
 std::string base64(const std::string& in) {
     static const char* t = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
@@ -98,11 +90,11 @@ TEST(ObjBadInput, Errors) {
     test::write_bytes(dir / "range.obj", "v 0 0 0\nv 1 0 0\nf 1 2 9\n");
     test::write_bytes(dir / "empty.obj", "# nothing\n");
     test::write_bytes(dir / "junk.obj", std::string("\x00\x01\x02garbage\xff\xfe", 12));
-    EXPECT_NE(error_of([&] { glance::load_scene(dir / "range.obj"); }).find("range.obj"), std::string::npos);
-    EXPECT_NE(error_of([&] { glance::load_scene(dir / "empty.obj"); }).find("nothing to render"), std::string::npos);
-    EXPECT_NE(error_of([&] { glance::load_scene(dir / "junk.obj"); }).find("junk.obj"), std::string::npos);
-    EXPECT_NE(error_of([&] { glance::load_scene(dir / "none.obj"); }).find("cannot open"), std::string::npos);
-    EXPECT_NE(error_of([&] { glance::load_scene(dir / "model.stl"); }).find("unknown model type"), std::string::npos);
+    EXPECT_NE(test::error_of([&] { glance::load_scene(dir / "range.obj"); }).find("range.obj"), std::string::npos);
+    EXPECT_NE(test::error_of([&] { glance::load_scene(dir / "empty.obj"); }).find("nothing to render"), std::string::npos);
+    EXPECT_NE(test::error_of([&] { glance::load_scene(dir / "junk.obj"); }).find("junk.obj"), std::string::npos);
+    EXPECT_NE(test::error_of([&] { glance::load_scene(dir / "none.obj"); }).find("cannot open"), std::string::npos);
+    EXPECT_NE(test::error_of([&] { glance::load_scene(dir / "model.stl"); }).find("unknown model type"), std::string::npos);
 }
 
 TEST(Gltf, EmbeddedBufferWithNodeTransform) {
@@ -136,7 +128,7 @@ TEST(GltfBadInput, Errors) {
     test::write_bytes(dir / "nobuf.gltf", triangle_gltf_json("missing.bin"));
     test::write_bytes(dir / "bad.glb", "glTF\x02\0\0\0garbage");
     for (const char* name : {"json.gltf", "over.gltf", "nobuf.gltf", "bad.glb"}) {
-        const std::string e = error_of([&] { glance::load_scene(dir / name); });
+        const std::string e = test::error_of([&] { glance::load_scene(dir / name); });
         EXPECT_NE(e.find(name), std::string::npos) << name << ": " << e;
     }
 }
