@@ -20,6 +20,9 @@
 namespace glance {
 
 glm::vec2 direction_to_uv(glm::vec3 d);
+/// The same with polynomial atan2 and acos (lookups use it): within 4e-6 of direction_to_uv in
+/// u and v, a hundredth of a texel of a 2048-wide map (tests/env).
+glm::vec2 direction_to_uv_fast(glm::vec3 d);
 glm::vec3 uv_to_direction(glm::vec2 uv);
 
 /// Exact solid angle of one texel in row j of a W × H lat-long map:

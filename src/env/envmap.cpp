@@ -37,6 +37,33 @@ glm::vec2 direction_to_uv(glm::vec3 d) {
     return {0.5f + std::atan2(d.z, d.x) / (2.0f * kPi), std::acos(y) / kPi};
 }
 
+namespace {
+// atan(x) on [−1, 1]: odd minimax polynomial, |error| < 1e-5 rad (the classic 11th-order fit,
+// e.g. in N. Hughes' and in A. Fog's notes on fast math); extended to atan2 by octant folding.
+float fast_atan2(float y, float x) {
+    const float ax = std::abs(x), ay = std::abs(y);
+    const float hi = std::max(ax, ay), lo = std::min(ax, ay);
+    const float t = hi > 0.0f ? lo / hi : 0.0f, t2 = t * t;
+    float a = t * (0.99997726f + t2 * (-0.33262347f + t2 * (0.19354346f + t2 * (-0.11643287f + t2 * (0.05265332f + t2 * -0.01172120f)))));
+    if (ay > ax) a = 0.5f * kPi - a;
+    if (x < 0.0f) a = kPi - a;
+    return y < 0.0f ? -a : a;
+}
+// acos(x): Abramowitz & Stegun 4.4.46, sqrt(1 − x) · P7(x) on [0, 1], |error| ≤ 2e-8 rad;
+// acos(−x) = π − acos(x).
+float fast_acos(float x) {
+    const float ax = std::min(std::abs(x), 1.0f);
+    const float p = 1.5707963050f + ax * (-0.2145988016f + ax * (0.0889789874f + ax * (-0.0501743046f + ax * (0.0308918810f +
+                    ax * (-0.0170881256f + ax * (0.0066700901f + ax * -0.0012624911f))))));
+    const float r = std::sqrt(1.0f - ax) * p;
+    return x < 0.0f ? kPi - r : r;
+}
+} // namespace
+
+glm::vec2 direction_to_uv_fast(glm::vec3 d) {
+    return {0.5f + fast_atan2(d.z, d.x) / (2.0f * kPi), fast_acos(d.y) / kPi};
+}
+
 glm::vec3 uv_to_direction(glm::vec2 uv) {
     const float phi = (uv.x - 0.5f) * 2.0f * kPi, theta = uv.y * kPi;
     const float st = std::sin(theta);
@@ -79,7 +106,7 @@ glm::vec3 Environment::ambient_irradiance(glm::vec3 world_n) const {
 }
 
 glm::vec3 Environment::radiance(glm::vec3 world_dir) const {
-    const glm::vec2 uv = direction_to_uv(rotate_y(world_dir, -rotate_rad_));
+    const glm::vec2 uv = direction_to_uv_fast(rotate_rad_ == 0.0f ? world_dir : rotate_y(world_dir, -rotate_rad_));
     const float x = uv.x * map_.width - 0.5f, y = uv.y * map_.height - 0.5f;
     const float fx = std::floor(x), fy = std::floor(y);
     const float tx = x - fx, ty = y - fy;

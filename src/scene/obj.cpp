@@ -9,7 +9,7 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
-#include <map>
+#include <unordered_map>
 #include <utility>
 
 namespace glance {
@@ -66,7 +66,8 @@ Scene parse_obj(const std::string& text, const std::string& path) {
         Mesh mesh;
         mesh.name = shape.name;
         bool has_normals = true;
-        std::map<std::pair<int, int>, std::uint32_t> remap;
+        std::unordered_map<std::uint64_t, std::uint32_t> remap; // (vertex, normal) -> mesh vertex
+        remap.reserve(shape.mesh.indices.size());
         std::size_t offset = 0;
         for (const unsigned char fv : shape.mesh.num_face_vertices) {
             if (fv != 3) { // triangulation failed for this face: skip it, counted
@@ -81,7 +82,8 @@ Scene parse_obj(const std::string& text, const std::string& path) {
                                 ", but the file has " + std::to_string(nv));
                 const bool normal_ok = idx.normal_index >= 0 && idx.normal_index < nn;
                 has_normals = has_normals && normal_ok;
-                const auto key = std::make_pair(idx.vertex_index, normal_ok ? idx.normal_index : -1);
+                const std::uint64_t key = std::uint64_t(std::uint32_t(idx.vertex_index)) << 32 |
+                                          std::uint32_t(normal_ok ? idx.normal_index : -1);
                 auto [it, inserted] = remap.try_emplace(key, std::uint32_t(mesh.positions.size()));
                 if (inserted) {
                     const float* v = &attrib.vertices[std::size_t(idx.vertex_index) * 3];

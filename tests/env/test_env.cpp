@@ -188,3 +188,16 @@ TEST(EnvSharedData, EveryMapLoadsWithALight) {
             EXPECT_NEAR(glm::length(env.light().direction), 1.0f, 1e-4) << path;
         }
 }
+
+TEST(EnvConvention, FastLookupMappingAgreesWithTheExactOne) {
+    float worst = 0.0f;
+    for (int i = 0; i < 200; ++i)
+        for (int j = 1; j < 100; ++j) { // at the poles u is arbitrary
+            const glm::vec3 d = glance::uv_to_direction({(float(i) + 0.37f) / 200.0f, float(j) / 100.0f});
+            const glm::vec2 a = glance::direction_to_uv(d), b = glance::direction_to_uv_fast(d);
+            float du = std::abs(a.x - b.x);
+            du = std::min(du, 1.0f - du); // u wraps
+            worst = std::max({worst, du, std::abs(a.y - b.y)});
+        }
+    EXPECT_LT(worst, 4e-6f);
+}
