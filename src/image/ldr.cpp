@@ -71,9 +71,9 @@ std::vector<unsigned char> encode_png8(const std::vector<unsigned char>& pixels,
     png_set_IHDR(png, info, png_uint_32(width), png_uint_32(height), 8, channels == 4 ? PNG_COLOR_TYPE_RGBA : PNG_COLOR_TYPE_RGB,
                  PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
     png_set_sRGB_gAMA_and_cHRM(png, info, PNG_sRGB_INTENT_PERCEPTUAL);
-    // zlib level 3 with the "up" filter: within ~10% of the default's size on renders, several
-    // times faster (bench/README.md).
-    png_set_compression_level(png, 3);
+    // zlib level 1 with the "up" filter: on the standard bunny render 1.04 MB in 0.057 s, against
+    // 0.96 MB in 0.10 s at level 3 and 1.23 MB in 0.31 s from stb_image_write (bench/README.md).
+    png_set_compression_level(png, 1);
     png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_UP);
     png_set_rows(png, info, rows.data());
     png_write_png(png, info, PNG_TRANSFORM_IDENTITY, nullptr);
