@@ -102,6 +102,9 @@ const BadCase kCases[] = {
     {"output_over_pixel_limit", "--max-pixels 100 --size 20x20", "limit of 100 pixels"},
     {"input_over_side_limit", "--env {d}/good.hdr --max-side 16", "limit of 16 pixels per side"},
     {"max_pixels_garbage", "--max-pixels lots", "--max-pixels"},
+    {"material_unknown", "--material mithril", "gold"},
+    {"material_and_ior", "--material gold --ior 1.5", "--material"},
+    {"conductor_cook_torrance", "--material gold --blend cook-torrance", "cook-torrance"},
 };
 
 class BadInput : public ::testing::TestWithParam<BadCase> {};

@@ -1,5 +1,6 @@
 #include <glance/error.h>
 #include <glance/fresnel.h>
+#include <glance/materials.h>
 #include <glance/render.h>
 
 #include <glm/glm.hpp>
@@ -144,4 +145,23 @@ TEST(RenderBadInput, SettingsOutOfRange) {
     s = {};
     s.material.shininess = NAN;
     EXPECT_THROW(validate(s), Error);
+}
+
+TEST(Shade, NamedConductorUsesComplexFresnelPerChannel) {
+    const Environment env(constant_map(1.0f));
+    RenderSettings s;
+    apply_named_material(s.material, "gold");
+    s.material.diffuse = s.material.specular = glm::vec3(0.0f);
+    s.blend = parse_blend("exact");
+    const glm::vec3 n(0, 0, 1);
+    const glm::vec3 c = shade(env, s, n, n, 1.0f);
+    EXPECT_NEAR(c.x, fresnel::conductor(1.0f, 0.168f, 3.138f), 1e-5);
+    EXPECT_NEAR(c.z, fresnel::conductor(1.0f, 1.508f, 1.879f), 1e-5);
+    EXPECT_GT(c.x, c.z + 0.4f) << "gold is yellow";
+    s.blend = parse_blend("cook-torrance");
+    EXPECT_THROW(validate(s), Error) << "the closed form is for dielectrics";
+    apply_named_material(s.material, "water");
+    EXPECT_FALSE(s.material.conductor.has_value());
+    EXPECT_FLOAT_EQ(s.material.ior, 1.333f);
+    EXPECT_THROW(apply_named_material(s.material, "mithril"), Error);
 }
