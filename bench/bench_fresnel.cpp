@@ -52,7 +52,15 @@ void SchlickBatch(benchmark::State& s) {
 void ExactBatch(benchmark::State& s) {
     run_batch(s, [](const float* c, float* out, std::size_t n) { fr::dielectric_batch(c, 1.5f, out, n); });
 }
+void CookTorranceBatch(benchmark::State& s) {
+    run_batch(s, [](const float* c, float* out, std::size_t n) { fr::cook_torrance_batch(c, 1.5f, out, n); });
+}
+void ConductorBatch(benchmark::State& s) {
+    run_batch(s, [](const float* c, float* out, std::size_t n) { fr::conductor_batch(c, 0.35f, 2.714f, out, n); });
+}
 BENCHMARK(SchlickBatch);
+BENCHMARK(CookTorranceBatch);
+BENCHMARK(ConductorBatch);
 BENCHMARK(ExactBatch);
 BENCHMARK(Schlick);
 BENCHMARK(SchlickDielectric);

@@ -184,7 +184,7 @@ template <class T> constexpr T conductor_f0(T eta, T k) {
 // ---- Batch forms -------------------------------------------------------------------------
 // The same physics over arrays, written without branches (TIR and clamping are selects) so the
 // compiler vectorises the loops (GCC 12 -O3 reports "loop vectorized using 16 byte vectors" for
-// both with -fno-math-errno -fno-trapping-math, which glance builds with; bench/bench_fresnel.cpp
+// all four with -fno-math-errno -fno-trapping-math, which glance builds with; bench/bench_fresnel.cpp
 // times them). Cosines are
 // taken as light arriving from the outside (cos_i clamped to [0, 1]); eta is one index for all.
 
@@ -209,6 +209,48 @@ template <class T> inline void dielectric_batch(const T* __restrict cos_i, T eta
         const T f = (a * a * e2 + d * d * b2) / max(T(2) * b2 * e2, tiny);
         const T tir = T(sin2_t >= T(1)); // 1 past the critical angle
         out[i] = f + tir * (T(1) - f);
+    }
+}
+
+/// out[i] = cook_torrance(cos_i[i], eta); g² ≤ 0 (TIR) gives 1.
+template <class T> inline void cook_torrance_batch(const T* __restrict cos_i, T eta, T* __restrict out, std::size_t n) {
+    using std::max;
+    using std::min;
+    using std::sqrt;
+    if (eta == T(1)) {
+        for (std::size_t i = 0; i < n; ++i) out[i] = T(0);
+        return;
+    }
+    const T tiny = T(1e-30);
+    for (std::size_t i = 0; i < n; ++i) {
+        const T c = min(max(cos_i[i], T(0)), T(1));
+        const T g2 = eta * eta + c * c - T(1);
+        const T g = sqrt(max(g2, T(0)));
+        const T a = (g - c) / max(g + c, tiny);
+        const T b = (c * (g + c) - T(1)) / (c * (g - c) + T(1));
+        const T f = T(0.5) * a * a * (T(1) + b * b);
+        const T tir = T(g2 <= T(0));
+        out[i] = f + tir * (T(1) - f);
+    }
+}
+
+/// out[i] = conductor(cos_i[i], eta, k), one channel.
+template <class T> inline void conductor_batch(const T* __restrict cos_i, T eta, T k, T* __restrict out, std::size_t n) {
+    using std::max;
+    using std::min;
+    using std::sqrt;
+    const T tiny = T(1e-30);
+    for (std::size_t i = 0; i < n; ++i) {
+        const T c = min(max(cos_i[i], T(0)), T(1));
+        const T c2 = c * c, s2 = T(1) - c2;
+        const T t0 = eta * eta - k * k - s2;
+        const T a2b2 = sqrt(t0 * t0 + T(4) * eta * eta * k * k);
+        const T a = sqrt(max(T(0.5) * (a2b2 + t0), T(0)));
+        const T t1 = a2b2 + c2, t2 = T(2) * a * c;
+        const T rs = (t1 - t2) / max(t1 + t2, tiny);
+        const T t3 = c2 * a2b2 + s2 * s2, t4 = t2 * s2;
+        const T rp = rs * (t3 - t4) / max(t3 + t4, tiny);
+        out[i] = T(0.5) * (rs + rp);
     }
 }
 

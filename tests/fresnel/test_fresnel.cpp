@@ -230,6 +230,12 @@ TEST(Fresnel, BatchFormsEqualTheScalarOnes) {
         fr::dielectric_batch(c.data(), eta, exact.data(), c.size());
         for (int i = 0; i <= 1000; ++i) EXPECT_NEAR(exact[i], fr::dielectric(c[i], eta), 1e-5f) << eta << " " << c[i]; // float rounding, steep near TIR
     }
+    for (float eta : {1.5f, 1.0f / 1.5f, 1.0f}) {
+        fr::cook_torrance_batch(c.data(), eta, exact.data(), c.size());
+        for (int i = 1; i <= 1000; ++i) EXPECT_NEAR(exact[i], fr::cook_torrance(c[i], eta), 1e-5f) << eta << " " << c[i];
+    }
+    fr::conductor_batch(c.data(), 0.35f, 2.714f, exact.data(), c.size());
+    for (int i = 0; i <= 1000; ++i) EXPECT_NEAR(exact[i], fr::conductor(c[i], 0.35f, 2.714f), 1e-5f) << c[i];
     fr::schlick_batch(c.data(), 0.04f, schlick.data(), c.size());
     for (int i = 0; i <= 1000; ++i) EXPECT_FLOAT_EQ(schlick[i], fr::schlick(0.04f, c[i]));
 }
