@@ -2,6 +2,8 @@
 // form's time printed as a ratio to Schlick measured in the same run.
 #include <glance/fresnel.h>
 
+#include "ratio_reporter.h"
+
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
@@ -68,33 +70,11 @@ BENCHMARK(Exact);
 BENCHMARK(CookTorrance);
 BENCHMARK(Conductor);
 
-// Collects per-element times so the ratios to Schlick can be printed after the run.
-class RatioReporter : public benchmark::ConsoleReporter {
-  public:
-    void ReportRuns(const std::vector<Run>& runs) override {
-        for (const Run& r : runs)
-            if (r.run_type == Run::RT_Iteration) ns_[r.benchmark_name()] = r.GetAdjustedRealTime() / kN;
-        ConsoleReporter::ReportRuns(runs);
-    }
-    void Finalize() override {
-        ConsoleReporter::Finalize();
-        const auto base = ns_.find("Schlick"), batch = ns_.find("SchlickBatch");
-        if (base == ns_.end()) return;
-        std::printf("\nper element, ratio to scalar Schlick (same run):\n");
-        for (const auto& [name, ns] : ns_) std::printf("  %-20s %7.3f ns  %5.2fx\n", name.c_str(), ns, ns / base->second);
-        if (batch != ns_.end() && ns_.count("ExactBatch"))
-            std::printf("exact batch / Schlick batch: %.2fx\n", ns_["ExactBatch"] / batch->second);
-    }
-
-  private:
-    std::map<std::string, double> ns_;
-};
 } // namespace
 
 int main(int argc, char** argv) {
-    benchmark::Initialize(&argc, argv);
-    RatioReporter reporter;
-    benchmark::RunSpecifiedBenchmarks(&reporter);
-    benchmark::Shutdown();
-    return 0;
+    return run_with_ratios(argc, argv, "Schlick", "scalar Schlick", [](const RatioReporter& r) {
+        if (r.ns("ExactBatch") > 0 && r.ns("SchlickBatch") > 0)
+            std::printf("exact batch / Schlick batch: %.2fx\n", r.ns("ExactBatch") / r.ns("SchlickBatch"));
+    });
 }

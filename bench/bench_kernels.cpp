@@ -4,6 +4,8 @@
 #include <glance/env.h>
 #include <glance/render.h>
 
+#include "ratio_reporter.h"
+
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -78,30 +80,6 @@ BENCHMARK(EnvLookup);
 BENCHMARK(ShadeTile);
 BENCHMARK(LightSearchAndSh)->Unit(benchmark::kMillisecond);
 
-class RatioReporter : public benchmark::ConsoleReporter {
-  public:
-    void ReportRuns(const std::vector<Run>& runs) override {
-        for (const Run& r : runs)
-            if (r.run_type == Run::RT_Iteration) ns_[r.benchmark_name()] = 1e9 / r.counters.at("items_per_second");
-        ConsoleReporter::ReportRuns(runs);
-    }
-    void Finalize() override {
-        ConsoleReporter::Finalize();
-        const auto base = ns_.find("Baseline_SumDirections");
-        if (base == ns_.end()) return;
-        std::printf("\nper element, ratio to summing the directions (same run):\n");
-        for (const auto& [name, ns] : ns_) std::printf("  %-24s %9.3f ns  %8.1fx\n", name.c_str(), ns, ns / base->second);
-    }
-
-  private:
-    std::map<std::string, double> ns_;
-};
 } // namespace
 
-int main(int argc, char** argv) {
-    benchmark::Initialize(&argc, argv);
-    RatioReporter reporter;
-    benchmark::RunSpecifiedBenchmarks(&reporter);
-    benchmark::Shutdown();
-    return 0;
-}
+int main(int argc, char** argv) { return run_with_ratios(argc, argv, "Baseline_SumDirections", "summing the directions"); }
