@@ -49,7 +49,6 @@ struct Scene {
 /// Built-in names: "sphere", "torus", "teapot"; otherwise a path to .obj, .gltf or .glb.
 /// Throws glance::Error naming the file and the problem; a model with nothing renderable is an error.
 Scene load_scene(const std::string& spec);
-bool is_builtin_model(const std::string& spec);
 /// Throws glance::Error if rendering the scene would need more than 75% of available_bytes
 /// (default: the machine's physical memory).
 void check_memory_for(const Scene& scene, const std::string& name, double available_bytes = 0.0);

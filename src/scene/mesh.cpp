@@ -116,8 +116,6 @@ void check_memory_for(const Scene& scene, const std::string& name, double availa
                     std::to_string(int(need / double(1 << 20))) + " MiB to render, more than this machine has");
 }
 
-bool is_builtin_model(const std::string& spec) { return spec == "sphere" || spec == "torus" || spec == "teapot"; }
-
 Scene load_scene(const std::string& spec) {
     Scene scene;
     if (spec == "sphere") {
