@@ -92,8 +92,9 @@ Environment::Environment(Image map, float rotate_deg, std::string name)
         map_ = std::move(rgb);
     }
     const long long replaced = sanitize(map_);
-    detail::LightRegion region = detail::find_light(map_);
-    stats_ = detail::measure(map_, region.mask);
+    const std::vector<float> y = detail::luminance_of(map_);
+    detail::LightRegion region = detail::find_light(map_, y);
+    stats_ = detail::measure(map_, y, region.mask);
     stats_.replaced_texels = replaced;
     sh_ = detail::project_sh(map_, region.mask);
     light_ = region.light;

@@ -27,6 +27,8 @@ constexpr float kRegionThreshold = 0.05f; // of the blurred peak
 constexpr float kRegionRadiusDeg = 10.0f;
 constexpr double kBinomial[5] = {1, 4, 6, 4, 1};
 
+} // namespace
+
 std::vector<float> luminance_of(const Image& map) {
     std::vector<float> y(std::size_t(map.width) * map.height);
     for (int j = 0; j < map.height; ++j)
@@ -36,11 +38,9 @@ std::vector<float> luminance_of(const Image& map) {
         }
     return y;
 }
-} // namespace
 
-LightRegion find_light(const Image& map) {
+LightRegion find_light(const Image& map, const std::vector<float>& y) {
     const int w = map.width, h = map.height;
-    const std::vector<float> y = luminance_of(map);
     std::vector<double> omega(h);
     for (int j = 0; j < h; ++j) omega[j] = texel_solid_angle(j, w, h);
 
@@ -115,9 +115,8 @@ LightRegion find_light(const Image& map) {
     return out;
 }
 
-EnvStats measure(const Image& map, const std::vector<std::uint8_t>& mask) {
+EnvStats measure(const Image& map, const std::vector<float>& y, const std::vector<std::uint8_t>& mask) {
     const int w = map.width, h = map.height;
-    const std::vector<float> y = luminance_of(map);
     EnvStats s;
     s.min_luminance = *std::min_element(y.begin(), y.end());
     s.max_luminance = *std::max_element(y.begin(), y.end());

@@ -13,10 +13,13 @@ struct LightRegion {
     std::vector<std::uint8_t> mask; ///< 1 for texels in the light's region
 };
 
-LightRegion find_light(const Image& map);
+/// Rec. 709 luminance of every texel, row-major: computed once, read by both functions below.
+std::vector<float> luminance_of(const Image& map);
+
+LightRegion find_light(const Image& map, const std::vector<float>& y);
 
 /// Min/max luminance, dynamic range, and the sky level outside mask.
-EnvStats measure(const Image& map, const std::vector<std::uint8_t>& mask);
+EnvStats measure(const Image& map, const std::vector<float>& y, const std::vector<std::uint8_t>& mask);
 
 /// Projects the map, without the masked texels, onto nine SH coefficients (map space).
 IrradianceSH project_sh(const Image& map, const std::vector<std::uint8_t>& mask);

@@ -79,8 +79,10 @@ ImageFormat format_from_path(const std::string& path) {
     throw Error(path + ": unknown output type '" + ext + "' (valid: .png, .exr, .hdr, .pfm)");
 }
 
+void write_file(const std::string& path, const std::vector<unsigned char>& bytes) { detail::write_file_atomic(path, bytes); }
+
 void write_text_atomic(const std::string& path, std::string_view text) {
-    detail::write_file_atomic(path, std::vector<unsigned char>(text.begin(), text.end()));
+    write_file(path, std::vector<unsigned char>(text.begin(), text.end()));
 }
 
 void check_writable(const std::string& path) {
@@ -100,8 +102,6 @@ std::vector<unsigned char> encode_image(ImageFormat format, const Image& image, 
     }
     return {};
 }
-
-void write_file(const std::string& path, const std::vector<unsigned char>& bytes) { detail::write_file_atomic(path, bytes); }
 
 void write_image(const std::string& path, const Image& image, const WriteOptions& options) {
     write_file(path, encode_image(format_from_path(path), image, options));
