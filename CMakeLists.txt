@@ -26,6 +26,7 @@ find_package(TinyGLTF REQUIRED)
 find_package(glm REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
+find_package(nlohmann_json 3 REQUIRED) # glTF: glance checks the JSON before tinygltf reads it
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)
@@ -49,6 +50,8 @@ if(GLANCE_FUZZ)
 endif()
 
 add_library(glance SHARED
+  src/io/file_access.cpp
+  src/io/printable.cpp
   src/fresnel/materials.cpp
   src/image/image.cpp
   src/image/radiance_hdr.cpp
@@ -79,18 +82,18 @@ set_target_properties(glance PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${P
 target_include_directories(glance PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_include_directories(glance PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src) # "io/checked.h"
 target_compile_definitions(glance PUBLIC GLM_FORCE_XYZW_ONLY
   PRIVATE GLANCE_VERSION="${PROJECT_VERSION}")
 target_compile_options(glance PRIVATE ${GLANCE_WARNINGS})
 target_link_libraries(glance
   PUBLIC glm::glm
-  PRIVATE embree TBB::tbb OpenEXR::OpenEXR PkgConfig::PNG PkgConfig::TURBOJPEG CLI11::CLI11 fmt::fmt)
+  PRIVATE embree TBB::tbb OpenEXR::OpenEXR PkgConfig::PNG PkgConfig::TURBOJPEG CLI11::CLI11 fmt::fmt
+          nlohmann_json::nlohmann_json)
 if(GLANCE_FUZZ)
   # Instrumented copies of the header-only parsers instead of Debian's shared builds.
-  find_package(nlohmann_json 3 REQUIRED)
   target_sources(glance PRIVATE fuzz/third_party_impl.cpp fuzz/third_party_gltf.cpp)
   target_include_directories(glance PRIVATE ${STB_INCLUDE_DIRS})
-  target_link_libraries(glance PRIVATE nlohmann_json::nlohmann_json)
 else()
   target_link_libraries(glance PRIVATE tinyobjloader::tinyobjloader TinyGLTF::TinyGLTF PkgConfig::STB)
 endif()

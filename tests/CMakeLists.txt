@@ -20,10 +20,11 @@ function(glance_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endfunction()
 
+glance_test(test_io io/test_file_access.cpp)
 glance_test(test_fresnel fresnel/test_fresnel.cpp)
 glance_test(test_image image/test_image.cpp)
 glance_test(test_env env/test_env.cpp)
-glance_test(test_scene scene/test_scene.cpp)
+glance_test(test_scene scene/test_scene.cpp scene/test_gltf.cpp)
 glance_test(test_render render/test_render.cpp render/test_analytic_sphere.cpp)
 glance_test(test_cli cli/test_parse.cpp cli/test_bad_input.cpp cli/test_interrupt.cpp
   cli/test_fresnel_command.cpp cli/test_compare_plot.cpp)

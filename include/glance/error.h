@@ -21,4 +21,12 @@ inline std::string first_line(std::string_view message) {
     return std::string(message.substr(0, message.find_first_of("\r\n")));
 }
 
+/// The text with everything that could act on a terminal made visible: C0 control characters
+/// and DEL as \n, \r, \t, \e or \xNN, bytes that are not UTF-8 as \xNN, and the UTF-8 C1
+/// controls (U+0080..U+009F) and bidirectional overrides (U+202A..U+202E, U+2066..U+2069) as
+/// \u{NNNN}. Idempotent (backslashes are left as they are), so a message escaped where it was
+/// made is not escaped twice. Every path, URI and string from a file or the command line
+/// passes through it before it reaches the terminal (the CLI prints messages through it).
+std::string printable(std::string_view text);
+
 } // namespace glance

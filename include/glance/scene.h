@@ -4,6 +4,8 @@
 
 #include <glm/vec3.hpp>
 
+#include "glance/file_access.h"
+
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -46,19 +48,30 @@ struct Scene {
     std::size_t triangle_count() const;
 };
 
-/// Built-in names: "sphere", "torus", "teapot"; otherwise a path to .obj, .gltf or .glb.
-/// Throws glance::Error naming the file and the problem; a model with nothing renderable is an error.
-Scene load_scene(const std::string& spec);
+/// Built-in names: "sphere", "torus", "teapot"; otherwise a path to .obj, .gltf or .glb, read by
+/// the policy of glance/file_access.h. Throws glance::Error naming the file and the problem; a
+/// model with nothing renderable is an error.
+Scene load_scene(const std::string& spec, const ReadLimits& limits = {});
 /// Throws glance::Error if rendering the scene would need more than 75% of available_bytes
 /// (default: the machine's physical memory).
 void check_memory_for(const Scene& scene, const std::string& name, double available_bytes = 0.0);
+/// The same from counts, before a model is expanded (a glTF node graph).
+void check_memory_for_counts(std::uint64_t triangles, std::uint64_t vertices, const std::string& name,
+                             double available_bytes = 0.0);
+
+/// Limits on what a glTF's node graph may expand to, computed before anything is expanded.
+struct GltfLimits {
+    std::uint64_t max_node_instances = std::uint64_t(1) << 22; ///< node visits, all instances counted
+};
 
 Scene load_obj(const std::string& path);
-Scene load_gltf(const std::string& path);
-/// The same from memory (name for messages). A .gltf's external buffers are looked up in base_dir;
-/// an empty base_dir allows only embedded (data:) buffers.
+Scene load_gltf(const std::string& path, const ReadLimits& limits = {});
+/// The same from memory (name for messages).
 Scene parse_obj(const std::string& text, const std::string& name);
-Scene parse_gltf(const std::vector<unsigned char>& bytes, const std::string& name, bool binary, const std::string& base_dir);
+/// A .gltf's external buffers are read through files (the policy, rooted at the model's
+/// folder); with files null only embedded (data: or GLB) buffers are allowed.
+Scene parse_gltf(const std::vector<unsigned char>& bytes, const std::string& name, bool binary,
+                 const ReferencedFiles* files = nullptr, const GltfLimits& limits = {});
 Mesh make_torus(float major_radius = 1.0f, float minor_radius = 0.4f, int segments = 128, int sides = 64);
 Mesh make_teapot();
 

@@ -65,7 +65,7 @@ int run(int argc, char** argv) {
     } catch (const CLI::CallForVersion& e) {
         return app.exit(e);
     } catch (const CLI::ParseError& e) {
-        fmt::print(stderr, "glance: error: {} (see glance --help)\n", e.what());
+        fmt::print(stderr, "glance: error: {} (see glance --help)\n", printable(e.what()));
         return 2;
     }
     install_interrupt_cleanup();
@@ -76,11 +76,11 @@ int run(int argc, char** argv) {
         if (*plot_cmd) return do_plot(pa);
         return do_render(render_args); // "glance" alone renders the defaults
     } catch (const Error& e) {
-        fmt::print(stderr, "glance: error: {}\n", e.what());
+        fmt::print(stderr, "glance: error: {}\n", printable(e.what()));
     } catch (const std::bad_alloc&) {
         fmt::print(stderr, "glance: error: out of memory\n");
     } catch (const std::exception& e) {
-        fmt::print(stderr, "glance: error: {}\n", e.what());
+        fmt::print(stderr, "glance: error: {}\n", printable(e.what()));
     }
     return 1;
 }

@@ -13,6 +13,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <limits>
 #include <sstream>
 #include <unistd.h>
@@ -20,7 +21,7 @@
 namespace glance::cli {
 
 void warn(bool quiet, const std::string& message) {
-    if (!quiet) fmt::print(stderr, "glance: warning: {}\n", message);
+    if (!quiet) fmt::print(stderr, "glance: warning: {}\n", printable(message));
 }
 
 void add_render_options(CLI::App& cmd, RenderArgs& a, bool blend_and_range) {
@@ -266,7 +267,7 @@ std::string json_string(std::string_view s) {
         if (ch == '"' || ch == '\\') {
             out += '\\';
             out += char(ch);
-        } else if (ch < 0x20) {
+        } else if (ch < 0x20 || ch == 0x7f) {
             out += fmt::format("\\u{:04x}", ch);
         } else {
             out += char(ch);
@@ -278,18 +279,17 @@ std::string json_string(std::string_view s) {
 namespace {
 std::string json_vec(glm::vec3 v) { return fmt::format("[{:.6g}, {:.6g}, {:.6g}]", v.x, v.y, v.z); }
 
-bool looks_like_image(const std::string& path) {
-    std::FILE* f = std::fopen(path.c_str(), "rb");
-    if (!f) return false;
-    unsigned char m[4] = {0, 0, 0, 0};
-    const std::size_t n = std::fread(m, 1, 4, f);
-    std::fclose(f);
-    return n >= 2 && ((m[0] == '#' && m[1] == '?') || (m[0] == 0x76 && m[1] == 0x2f) || (m[0] == 'P' && (m[1] == 'F' || m[1] == 'f')) ||
-                      (m[0] == 0x89 && m[1] == 'P') || (m[0] == 0xff && m[1] == 0xd8));
+// A model by its name (built-in or extension); anything else is read once as an image, so a
+// FIFO or standard input is not opened twice.
+bool is_model(const std::string& path) {
+    if (path == "sphere" || path == "torus" || path == "teapot") return true;
+    std::string ext = std::filesystem::path(path).extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char ch) { return std::tolower(ch); });
+    return ext == ".obj" || ext == ".gltf" || ext == ".glb";
 }
 
 int info_command(const std::string& path, bool json) {
-    if (path == "default" || looks_like_image(path)) {
+    if (!is_model(path)) {
         const Environment env = load_environment(path);
         const EnvStats& st = env.stats();
         const EnvLight& l = env.light();
@@ -305,7 +305,7 @@ int info_command(const std::string& path, bool json) {
         } else {
             fmt::print("{}: environment map {}x{}\n  luminance {:.4g} .. {:.4g} ({:.1f} stops), sky level {:.4g}\n"
                        "  light toward {} (solid angle {:.3g} sr)\n  light irradiance {} (colour {}, intensity {:.4g})\n",
-                       path, env.image().width, env.image().height, st.min_luminance, st.max_luminance,
+                       printable(path), env.image().width, env.image().height, st.min_luminance, st.max_luminance,
                        st.dynamic_range_stops, st.sky_level, json_vec(l.direction), l.solid_angle,
                        json_vec(l.irradiance), json_vec(l.colour()), l.intensity());
         }
@@ -322,7 +322,7 @@ int info_command(const std::string& path, bool json) {
                    json_vec(b.hi), scene.report.degenerate_triangles, scene.report.repaired_normals);
     } else {
         fmt::print("{}: {} meshes, {} spheres, {} triangles, {} vertices\n  bounds {} .. {}\n  skipped {} degenerate triangles\n",
-                   path, scene.meshes.size(), scene.spheres.size(), scene.triangle_count(), vertices, json_vec(b.lo),
+                   printable(path), scene.meshes.size(), scene.spheres.size(), scene.triangle_count(), vertices, json_vec(b.lo),
                    json_vec(b.hi), scene.report.degenerate_triangles);
     }
     return 0;

@@ -12,6 +12,7 @@
 
 #include <Iex.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <cstring>
 #include <exception>
@@ -74,15 +75,26 @@ Image decode_exr(const std::string& path, const std::vector<unsigned char>& byte
         const bool rgb = channels.findChannel("R") && channels.findChannel("G") && channels.findChannel("B");
         const bool grey = channels.findChannel("Y") != nullptr;
         if (!rgb && !grey) throw Error(path + ": EXR has neither R, G, B nor Y channels");
-        Image img(int(w), int(h), 3);
+        // Allocation follows evidence: compressed chunks (PIZ, DWA) can expand without a useful
+        // bound, so the image grows strip by strip as chunks decode; a file truncated after its
+        // header fails at its first missing chunk having allocated only what came before.
+        Image img;
+        img.width = int(w);
+        img.height = int(h);
+        img.channels = 3;
         const std::size_t xs = sizeof(float) * 3, ys = xs * std::size_t(w);
-        Imf::FrameBuffer fb;
         const char* names[3] = {"R", "G", "B"};
-        for (int c = 0; c < 3; ++c)
-            fb.insert(rgb ? names[c] : "Y",
-                      Imf::Slice::Make(Imf::FLOAT, img.pixels.data() + c, dw, xs, ys));
-        file.setFrameBuffer(fb);
-        file.readPixels(dw.min.y, dw.max.y);
+        constexpr int kStrip = 64;
+        for (int y0 = 0; y0 < int(h); y0 += kStrip) {
+            const int y1 = std::min(int(h), y0 + kStrip); // rows [y0, y1) of the image
+            img.pixels.resize(std::size_t(y1) * std::size_t(w) * 3);
+            // Slice::Make takes the data window: the pixel (dw.min.x, dw.min.y) is at the base.
+            Imf::FrameBuffer fb;
+            for (int c = 0; c < 3; ++c)
+                fb.insert(rgb ? names[c] : "Y", Imf::Slice::Make(Imf::FLOAT, img.pixels.data() + c, dw, xs, ys));
+            file.setFrameBuffer(fb);
+            file.readPixels(dw.min.y + y0, dw.min.y + y1 - 1);
+        }
         return img;
     } catch (const Error&) {
         throw;

@@ -2,6 +2,7 @@
 
 #include "formats.h"
 #include "glance/error.h"
+#include "glance/file_access.h"
 
 #include <stb_image_write.h>
 
@@ -57,7 +58,7 @@ std::vector<unsigned char> encode_png(const Image& image, const WriteOptions& op
 } // namespace
 
 Image load_image(const std::string& path, const ImageLimits& limits) {
-    return decode_image(detail::read_file(path), path, limits);
+    return decode_image(read_user_file(path), path, limits);
 }
 
 Image decode_image(const std::vector<unsigned char>& bytes, const std::string& path, const ImageLimits& limits) {

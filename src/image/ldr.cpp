@@ -14,6 +14,8 @@
 
 #include <array>
 #include <csetjmp>
+#include <cstdint>
+#include <string>
 #include <cstring>
 #include <memory>
 
@@ -38,6 +40,13 @@ Image decode_png(const std::string& path, const std::vector<unsigned char>& byte
         throw Error(path + ": corrupt PNG (" + png.message + ")");
     const std::unique_ptr<png_image, void (*)(png_image*)> guard(&png, png_image_free);
     check_image_size(path, png.width, png.height, limits);
+    // Allocation follows evidence: deflate expands at most 1032:1 (zlib's technical details), so
+    // fewer bytes than one per 1032 of the smallest decoded size (1 bit a pixel, a filter byte
+    // a row) cannot hold the image.
+    const std::uint64_t least = (std::uint64_t(png.width) / 8 + 1) * png.height / 1032;
+    if (bytes.size() < least)
+        throw Error(path + ": truncated PNG: " + std::to_string(png.width) + "x" + std::to_string(png.height) +
+                    " pixels need at least " + std::to_string(least) + " bytes, the file has " + std::to_string(bytes.size()));
     const bool alpha = (png.format & PNG_FORMAT_FLAG_ALPHA) != 0;
     png.format = alpha ? PNG_FORMAT_RGBA : PNG_FORMAT_RGB; // 8-bit sRGB
     std::vector<unsigned char> pixels(PNG_IMAGE_SIZE(png));
@@ -91,6 +100,13 @@ Image decode_jpeg(const std::string& path, const std::vector<unsigned char>& byt
     if (tjDecompressHeader3(tj.get(), bytes.data(), size, &w, &h, &subsamp, &colorspace) != 0)
         throw Error(path + ": corrupt JPEG (" + why() + ")");
     check_image_size(path, w, h, limits);
+    // Allocation follows evidence: Huffman coding spends at least one bit on the DC term of each
+    // 8x8 luminance block, so a file smaller than one byte per 8 blocks cannot hold the image
+    // (arithmetic-coded JPEGs can be smaller, and such extreme ones are refused with this rule).
+    const std::uint64_t blocks = std::uint64_t((w + 7) / 8) * std::uint64_t((h + 7) / 8);
+    if (bytes.size() < blocks / 8)
+        throw Error(path + ": truncated JPEG: " + std::to_string(w) + "x" + std::to_string(h) + " pixels need at least " +
+                    std::to_string(blocks / 8) + " bytes, the file has " + std::to_string(bytes.size()));
     std::vector<unsigned char> pixels(std::size_t(w) * h * 3);
     if (tjDecompress2(tj.get(), bytes.data(), size, pixels.data(), w, 0, h, TJPF_RGB, TJFLAG_STOPONWARNING) != 0)
         throw Error(path + ": corrupt or truncated JPEG (" + why() + ")");

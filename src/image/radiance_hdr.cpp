@@ -11,7 +11,9 @@
 
 #include <stb_image_write.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <string>
@@ -73,6 +75,15 @@ Image decode_radiance_hdr(const std::string& path, const std::vector<unsigned ch
                     "' (expected '-Y H +X W')");
     check_image_size(path, w, h, limits);
     const int width = int(w), height = int(h);
+    // Allocation follows evidence: the smallest scanline is flat RGBE (4 bytes a pixel) or, when
+    // run-length encoding applies, a 4-byte start and per channel one 2-byte run per 127 pixels.
+    const bool rle_possible = width >= 8 && width < 32768;
+    const std::uint64_t min_scanline = rle_possible ? std::min<std::uint64_t>(4ull * width, 4 + 4 * 2 * ((width + 126) / 127))
+                                                    : 4ull * width;
+    if (min_scanline * std::uint64_t(height) > in.left())
+        throw Error(path + ": truncated: " + std::to_string(height) + " scanlines of " + std::to_string(width) +
+                    " pixels need at least " + std::to_string(min_scanline * std::uint64_t(height)) + " bytes, the file has " +
+                    std::to_string(in.left()) + " after its header");
 
     Image img(width, height, 3);
     std::vector<unsigned char> scan(std::size_t(width) * 4);

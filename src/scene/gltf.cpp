@@ -1,10 +1,20 @@
 // glTF 2.0 (.gltf with external or embedded buffers, and binary .glb) through tinygltf.
 // Every triangle primitive of every mesh reached from the default scene is loaded with its node
 // transforms; a file without scenes loads each mesh once, untransformed. Textures are not
-// decoded (glance shades with its own materials), so images are skipped.
+// decoded (glance shades with its own materials), and image files are never opened.
+//
+// Hostile files (docs/RELIABILITY.md): before tinygltf sees the file, glance reads its JSON
+// itself and checks every offset, length, stride, count and index it will use (whole numbers in
+// [0, 2^53]), refuses required extensions it does not implement, and computes how many nodes
+// and triangles the node graph expands to, refusing it past the limits before anything is
+// expanded. tinygltf reaches files only through callbacks that apply glance's file-access
+// policy (glance/file_access.h) with each buffer's declared byteLength.
 #include "glance/error.h"
+#include "glance/file_access.h"
 #include "glance/scene.h"
+#include "io/checked.h"
 
+#include <nlohmann/json.hpp>
 #include <tiny_gltf.h>
 
 #include <glm/glm.hpp>
@@ -17,18 +27,207 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
+#include <map>
 
 namespace glance {
 
 namespace {
 
+using json = nlohmann::json;
+
 bool skip_image(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int, void*) {
     return true;
 }
 
+// Required extensions glance implements: none yet (each changes what the file means, so a file
+// that requires one is refused rather than drawn wrong).
+constexpr const char* kSupportedRequiredExtensions[] = {""};
+
+// Percent-decoding exactly as tinygltf 2.7 applies it to URIs before opening them (its
+// dlib::urldecode, '+' as a space included), so that glance's callbacks recognise the names.
+std::string tinygltf_urldecode(const std::string& s) {
+    const auto hex = [](unsigned char c) -> unsigned char {
+        if (c >= '0' && c <= '9') return c - '0';
+        if (c >= 'a' && c <= 'f') return c - 'a' + 10;
+        if (c >= 'A' && c <= 'F') return c - 'A' + 10;
+        return 0;
+    };
+    std::string out;
+    for (std::size_t i = 0; i < s.size(); ++i) {
+        if (s[i] == '+') {
+            out += ' ';
+        } else if (s[i] == '%' && s.size() > i + 2) {
+            out += char(hex(static_cast<unsigned char>(s[i + 1])) << 4 | hex(static_cast<unsigned char>(s[i + 2])));
+            i += 2;
+        } else {
+            out += s[i];
+        }
+    }
+    return out;
+}
+
+bool is_data_uri(const std::string& uri) { return uri.rfind("data:", 0) == 0; }
+
+// What the JSON itself says, checked before tinygltf parses it.
+struct Declared {
+    std::map<std::string, std::uint64_t> external_buffers; ///< decoded URI -> byteLength
+};
+
+class JsonCheck {
+  public:
+    explicit JsonCheck(const std::string& name) : name_(name) {}
+
+    Error fail(const std::string& why) const { return Error(name_ + ": invalid glTF: " + why); }
+
+    // A whole number in [0, max]: tinygltf reads a negative or huge value as 0 without a word.
+    std::uint64_t whole_value(const json& v, const std::string& where, const std::string& key, std::uint64_t max) const {
+        std::optional<std::uint64_t> u;
+        if (v.is_number_unsigned()) u = v.get<std::uint64_t>() <= max ? std::optional(v.get<std::uint64_t>()) : std::nullopt;
+        else if (v.is_number()) u = checked::whole(v.get<double>(), max);
+        if (!u) throw fail(where + ": " + key + " " + v.dump().substr(0, 40) + " is not a whole number in [0, " + std::to_string(max) + "]");
+        return *u;
+    }
+    // The same for a field where it is present (absent fields take tinygltf's defaults).
+    std::optional<std::uint64_t> whole(const json& o, const char* key, const std::string& where,
+                                       std::uint64_t max = std::uint64_t(1) << 53) const {
+        const auto it = o.find(key);
+        if (it == o.end()) return std::nullopt;
+        return whole_value(*it, where, key, max);
+    }
+    void whole_array(const json& o, const char* key, const std::string& where, std::uint64_t max) const {
+        const auto it = o.find(key);
+        if (it == o.end()) return;
+        if (!it->is_array()) throw fail(where + ": " + key + " is not an array");
+        for (const json& v : *it) whole_value(v, where, key, max);
+    }
+
+    template <class Fn> void each(const json& root, const char* key, Fn&& fn) const {
+        const auto it = root.find(key);
+        if (it == root.end()) return;
+        if (!it->is_array()) throw fail(std::string(key) + " is not an array");
+        for (std::size_t i = 0; i < it->size(); ++i) {
+            if (!(*it)[i].is_object()) throw fail(std::string(key) + "[" + std::to_string(i) + "] is not an object");
+            fn((*it)[i], std::string(key) + "[" + std::to_string(i) + "]");
+        }
+    }
+
+    Declared run(const json& root) const {
+        if (!root.is_object()) throw fail("the top level is not an object");
+        Declared d;
+        if (const auto it = root.find("extensionsRequired"); it != root.end() && it->is_array())
+            for (const json& e : *it) {
+                const std::string ext = e.is_string() ? e.get<std::string>() : e.dump();
+                if (std::find(std::begin(kSupportedRequiredExtensions), std::end(kSupportedRequiredExtensions), ext) ==
+                    std::end(kSupportedRequiredExtensions))
+                    throw Error(name_ + ": requires the glTF extension " + ext.substr(0, 80) +
+                                ", which glance does not implement");
+            }
+        constexpr std::uint64_t kIndex = (std::uint64_t(1) << 31) - 1;
+        whole(root, "scene", "scene", kIndex);
+        each(root, "buffers", [&](const json& b, const std::string& where) {
+            const auto length = whole(b, "byteLength", where);
+            const auto uri = b.find("uri");
+            if (uri != b.end() && uri->is_string() && !is_data_uri(uri->get<std::string>())) {
+                if (!length) throw fail(where + ": an external buffer without byteLength");
+                d.external_buffers[tinygltf_urldecode(uri->get<std::string>())] = *length;
+            }
+        });
+        each(root, "bufferViews", [&](const json& v, const std::string& where) {
+            whole(v, "buffer", where, kIndex);
+            whole(v, "byteOffset", where);
+            whole(v, "byteLength", where);
+            whole(v, "byteStride", where, 252);
+        });
+        each(root, "accessors", [&](const json& a, const std::string& where) {
+            whole(a, "bufferView", where, kIndex);
+            whole(a, "byteOffset", where);
+            whole(a, "count", where);
+        });
+        each(root, "meshes", [&](const json& m, const std::string& where) {
+            each(m, "primitives", [&](const json& p, const std::string& pw) {
+                whole(p, "indices", where + "." + pw, kIndex);
+                whole(p, "mode", where + "." + pw, 6);
+                if (const auto at = p.find("attributes"); at != p.end() && at->is_object())
+                    for (const auto& [key, value] : at->items()) whole_value(value, where + "." + pw + ".attributes", key, kIndex);
+            });
+        });
+        each(root, "nodes", [&](const json& n, const std::string& where) {
+            whole(n, "mesh", where, kIndex);
+            whole_array(n, "children", where, kIndex);
+        });
+        each(root, "scenes", [&](const json& s, const std::string& where) { whole_array(s, "nodes", where, kIndex); });
+        return d;
+    }
+
+  private:
+    const std::string& name_;
+};
+
+// The JSON text of a .gltf, or of a .glb's first chunk (glTF 2.0 §4.4: a 12-byte header, then
+// chunks of length, type and data; the first chunk is JSON).
+std::string_view json_text(const std::vector<unsigned char>& bytes, bool binary, const std::string& name) {
+    const char* base = reinterpret_cast<const char*>(bytes.data());
+    if (!binary) return {base, bytes.size()};
+    const auto u32 = [&](std::size_t at) {
+        std::uint32_t v;
+        std::memcpy(&v, bytes.data() + at, 4);
+        return v;
+    };
+    if (bytes.size() < 20 || std::memcmp(base, "glTF", 4) != 0) throw Error(name + ": invalid GLB: no glTF header");
+    if (u32(4) != 2) throw Error(name + ": invalid GLB: version " + std::to_string(u32(4)) + " (glance reads version 2)");
+    if (u32(16) != 0x4E4F534Au) throw Error(name + ": invalid GLB: the first chunk is not JSON");
+    const auto end = checked::add(20, u32(12));
+    if (!end || *end > bytes.size() || u32(8) > bytes.size())
+        throw Error(name + ": invalid GLB: a chunk or the declared length is past the end of the file");
+    return {base + 20, u32(12)};
+}
+
+// tinygltf's file callbacks. With an empty base folder, tinygltf passes them each URI exactly
+// as decoded, and asks FileExists first: only declared external buffers "exist", so image
+// files are never opened; each read goes through the policy with the declared byteLength.
+struct Fetch {
+    const ReferencedFiles* refs = nullptr;
+    const Declared* declared = nullptr;
+    std::map<std::string, std::vector<unsigned char>> done; ///< a URI read once is not read again
+    std::optional<Error> error;
+};
+
+bool fetch_exists(const std::string& uri, void* user) {
+    const auto* f = static_cast<const Fetch*>(user);
+    return f->declared->external_buffers.count(uri) > 0;
+}
+std::string fetch_expand(const std::string& uri, void*) { return uri; }
+bool fetch_read(std::vector<unsigned char>* out, std::string* err, const std::string& uri, void* user) {
+    auto* f = static_cast<Fetch*>(user);
+    try {
+        auto it = f->done.find(uri);
+        if (it == f->done.end()) {
+            if (!f->refs) throw Error("no file access");
+            const std::uint64_t length = f->declared->external_buffers.at(uri);
+            it = f->done.emplace(uri, f->refs->read(uri, length, "buffer")).first;
+        }
+        *out = it->second;
+        return true;
+    } catch (const Error& e) {
+        if (!f->error) f->error = e;
+        if (err) *err += "refused";
+        return false;
+    }
+}
+bool fetch_write(std::string*, const std::string&, const std::vector<unsigned char>&, void*) { return false; }
+
+// How far the node graph expands, computed on the graph before anything is expanded:
+// node visits and triangles (each mesh instance counts its triangles again), saturating.
+struct Expansion {
+    std::uint64_t visits = 0, triangles = 0, vertices = 0;
+};
+
+std::uint64_t saturating_add(std::uint64_t a, std::uint64_t b) { return checked::add(a, b).value_or(UINT64_MAX); }
+
 class Reader {
   public:
+    static constexpr int kMaxDepth = 64;
+
     Reader(const std::string& path, const tinygltf::Model& model) : path_(path), model_(model) {}
 
     // The bytes of element i of an accessor, after checking that every element lies inside
@@ -51,13 +250,11 @@ class Reader {
             throw fail(std::string(what) + " bufferView refers to a missing buffer");
         const std::vector<unsigned char>& data = model_.buffers[bv.buffer].data;
         const std::size_t stride = bv.byteStride ? bv.byteStride : elem_size;
-        if (bv.byteOffset > data.size() || bv.byteLength > data.size() - bv.byteOffset)
+        if (!checked::span_fits(bv.byteOffset, 1, 0, bv.byteLength, data.size()))
             throw fail(std::string(what) + " bufferView lies outside its buffer");
-        if (a.count > 0) {
-            const std::size_t last = a.byteOffset + (a.count - 1) * stride + elem_size;
-            if (stride < elem_size || a.count > bv.byteLength || last > bv.byteLength)
-                throw fail(std::string(what) + " accessor reads past the end of its bufferView");
-        }
+        if (stride < elem_size) throw fail(std::string(what) + " bufferView's byteStride is smaller than one element");
+        if (!checked::span_fits(a.byteOffset, a.count, stride, elem_size, bv.byteLength))
+            throw fail(std::string(what) + " accessor reads past the end of its bufferView");
         return {data.data() + bv.byteOffset + a.byteOffset, stride, a.count};
     }
 
@@ -146,10 +343,67 @@ class Reader {
         }
     }
 
+    // What mesh m adds each time a node instances it.
+    Expansion mesh_cost(int m) const {
+        Expansion e;
+        if (m < 0 || m >= int(model_.meshes.size())) return e;
+        const auto count = [&](int accessor) -> std::uint64_t {
+            return accessor >= 0 && accessor < int(model_.accessors.size()) ? model_.accessors[accessor].count : 0;
+        };
+        for (const tinygltf::Primitive& prim : model_.meshes[m].primitives) {
+            const auto pos = prim.attributes.find("POSITION");
+            const std::uint64_t verts = pos == prim.attributes.end() ? 0 : count(pos->second);
+            const std::uint64_t n = prim.indices >= 0 ? count(prim.indices) : verts;
+            const int mode = prim.mode < 0 ? TINYGLTF_MODE_TRIANGLES : prim.mode;
+            const std::uint64_t tris = mode == TINYGLTF_MODE_TRIANGLES ? n / 3
+                                       : (mode == TINYGLTF_MODE_TRIANGLE_STRIP || mode == TINYGLTF_MODE_TRIANGLE_FAN) && n > 2 ? n - 2
+                                                                                                                              : 0;
+            e.triangles = saturating_add(e.triangles, tris);
+            e.vertices = saturating_add(e.vertices, verts);
+        }
+        return e;
+    }
+
+    // The expansion of the subtree at a node, memoised so that a graph whose nodes each list
+    // the next one twice (2^depth instances from a few bytes) costs one pass over its nodes.
+    Expansion expansion(int node_index, int depth, std::vector<std::optional<Expansion>>& memo) const {
+        if (node_index < 0 || node_index >= int(model_.nodes.size()))
+            throw fail("node " + std::to_string(node_index) + " does not exist");
+        if (depth > kMaxDepth) throw fail("node hierarchy deeper than " + std::to_string(kMaxDepth) + " (a cycle?)");
+        if (memo[node_index]) return *memo[node_index];
+        const tinygltf::Node& node = model_.nodes[node_index];
+        Expansion e = mesh_cost(node.mesh);
+        e.visits = 1;
+        for (const int child : node.children) {
+            const Expansion c = expansion(child, depth + 1, memo);
+            e.visits = saturating_add(e.visits, c.visits);
+            e.triangles = saturating_add(e.triangles, c.triangles);
+            e.vertices = saturating_add(e.vertices, c.vertices);
+        }
+        memo[node_index] = e;
+        return e;
+    }
+
+    // Refuses a graph that would expand past the node-visit limit or the memory of the machine.
+    void check_expansion(const std::vector<int>& roots, std::uint64_t max_visits) const {
+        std::vector<std::optional<Expansion>> memo(model_.nodes.size());
+        Expansion total;
+        for (const int n : roots) {
+            const Expansion e = expansion(n, 0, memo);
+            total.visits = saturating_add(total.visits, e.visits);
+            total.triangles = saturating_add(total.triangles, e.triangles);
+            total.vertices = saturating_add(total.vertices, e.vertices);
+        }
+        if (total.visits > max_visits)
+            throw fail("the node graph expands to " + (total.visits == UINT64_MAX ? std::string("more than 2^64") : std::to_string(total.visits)) +
+                       " node instances (at most " + std::to_string(max_visits) + ")");
+        check_memory_for_counts(total.triangles, total.vertices, path_);
+    }
+
     void add_node(int node_index, const glm::mat4& parent, Scene& scene, int depth) const {
         if (node_index < 0 || node_index >= int(model_.nodes.size()))
             throw fail("node " + std::to_string(node_index) + " does not exist");
-        if (depth > 64) throw fail("node hierarchy deeper than 64 (a cycle?)");
+        if (depth > kMaxDepth) throw fail("node hierarchy deeper than " + std::to_string(kMaxDepth) + " (a cycle?)");
         const tinygltf::Node& node = model_.nodes[node_index];
         glm::mat4 local(1.0f);
         if (node.matrix.size() == 16) {
@@ -178,48 +432,55 @@ class Reader {
     const tinygltf::Model& model_;
 };
 
-// With no base folder a glTF may use embedded buffers only: no file is touched.
-bool no_file_exists(const std::string&, void*) { return false; }
-std::string keep_path(const std::string& p, void*) { return p; }
-bool no_read(std::vector<unsigned char>*, std::string* err, const std::string& p, void*) {
-    if (err) *err += "external file '" + p + "' not allowed here";
-    return false;
-}
-bool no_write(std::string*, const std::string&, const std::vector<unsigned char>&, void*) { return false; }
-
-
 } // namespace
 
-Scene load_gltf(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw Error(path + ": cannot open");
-    const std::vector<unsigned char> bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+Scene load_gltf(const std::string& path, const ReadLimits& limits) {
+    const std::vector<unsigned char> bytes = read_user_file(path, limits);
     const std::filesystem::path p(path);
     std::string ext = p.extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char ch) { return std::tolower(ch); });
-    const std::string dir = std::filesystem::absolute(p).parent_path().string();
-    return parse_gltf(bytes, path, ext == ".glb", dir);
+    const ReferencedFiles refs(&posix_file_system(), p.parent_path().string(), path, limits);
+    return parse_gltf(bytes, path, ext == ".glb", &refs);
 }
 
-Scene parse_gltf(const std::vector<unsigned char>& bytes, const std::string& path, bool binary, const std::string& base_dir) {
+Scene parse_gltf(const std::vector<unsigned char>& bytes, const std::string& path, bool binary, const ReferencedFiles* files,
+                 const GltfLimits& limits) {
     if (bytes.size() > std::size_t(UINT32_MAX)) throw Error(path + ": file larger than 4 GiB, refused");
+    const std::string_view text = json_text(bytes, binary, path);
+    const json root = json::parse(text.begin(), text.end(), nullptr, /*allow_exceptions=*/false);
+    if (root.is_discarded()) throw Error(path + ": cannot parse glTF: invalid JSON");
+    const Declared declared = JsonCheck(path).run(root);
+
     tinygltf::Model model;
     tinygltf::TinyGLTF loader;
     loader.SetImageLoader(skip_image, nullptr);
-    if (base_dir.empty()) loader.SetFsCallbacks({no_file_exists, keep_path, no_read, no_write, nullptr});
+    Fetch fetch;
+    fetch.refs = files;
+    fetch.declared = &declared;
+    loader.SetFsCallbacks({fetch_exists, fetch_expand, fetch_read, fetch_write, &fetch});
     std::string err, warn;
     const auto size = static_cast<unsigned int>(bytes.size());
-    const bool ok = binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, bytes.data(), size, base_dir)
-                           : loader.LoadASCIIFromString(&model, &err, &warn, reinterpret_cast<const char*>(bytes.data()),
-                                                        size, base_dir);
+    const bool ok = binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, bytes.data(), size, "")
+                           : loader.LoadASCIIFromString(&model, &err, &warn, reinterpret_cast<const char*>(bytes.data()), size, "");
+    if (fetch.error) throw *fetch.error;
     if (!ok) throw Error(path + ": cannot parse glTF" + (err.empty() ? "" : ": " + first_line(err)));
 
     Scene scene;
     const Reader reader(path, model);
+    std::vector<int> roots;
     if (!model.scenes.empty()) {
         const int s = model.defaultScene >= 0 && model.defaultScene < int(model.scenes.size()) ? model.defaultScene : 0;
-        for (const int n : model.scenes[s].nodes) reader.add_node(n, glm::mat4(1.0f), scene, 0);
+        roots = model.scenes[s].nodes;
+        reader.check_expansion(roots, limits.max_node_instances);
+        for (const int n : roots) reader.add_node(n, glm::mat4(1.0f), scene, 0);
     } else {
+        Expansion total;
+        for (int m = 0; m < int(model.meshes.size()); ++m) {
+            const Expansion e = reader.mesh_cost(m);
+            total.triangles = saturating_add(total.triangles, e.triangles);
+            total.vertices = saturating_add(total.vertices, e.vertices);
+        }
+        check_memory_for_counts(total.triangles, total.vertices, path);
         for (int m = 0; m < int(model.meshes.size()); ++m) reader.add_mesh(m, glm::mat4(1.0f), scene);
     }
     return scene;

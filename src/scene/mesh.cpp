@@ -103,20 +103,24 @@ void compute_smooth_normals(Mesh& mesh, LoadReport& report) {
     }
 }
 
-void check_memory_for(const Scene& scene, const std::string& name, double available_bytes) {
+void check_memory_for_counts(std::uint64_t triangles, std::uint64_t vertices, const std::string& name, double available_bytes) {
     // What rendering will add: Embree's copy of the vertices and indices and its BVH, about
     // 100 bytes a triangle at high build quality (Embree 3 documentation, "Memory"), besides the
     // mesh itself (24 bytes a vertex, 12 a triangle).
-    std::size_t vertices = 0;
-    for (const Mesh& m : scene.meshes) vertices += m.positions.size();
-    const double need = double(scene.triangle_count()) * 112.0 + double(vertices) * 36.0;
+    const double need = double(triangles) * 112.0 + double(vertices) * 36.0;
     const double have = available_bytes > 0.0 ? available_bytes : double(sysconf(_SC_PHYS_PAGES)) * double(sysconf(_SC_PAGESIZE));
     if (have > 0 && need > 0.75 * have)
-        throw Error(name + ": " + std::to_string(scene.triangle_count()) + " triangles need about " +
-                    std::to_string(int(need / double(1 << 20))) + " MiB to render, more than this machine has");
+        throw Error(name + ": " + std::to_string(triangles) + " triangles need about " +
+                    std::to_string(std::uint64_t(need / double(1 << 20))) + " MiB to render, more than this machine has");
 }
 
-Scene load_scene(const std::string& spec) {
+void check_memory_for(const Scene& scene, const std::string& name, double available_bytes) {
+    std::size_t vertices = 0;
+    for (const Mesh& m : scene.meshes) vertices += m.positions.size();
+    check_memory_for_counts(scene.triangle_count(), vertices, name, available_bytes);
+}
+
+Scene load_scene(const std::string& spec, const ReadLimits& limits) {
     Scene scene;
     if (spec == "sphere") {
         scene.spheres.push_back(Sphere{});
@@ -128,7 +132,7 @@ Scene load_scene(const std::string& spec) {
         std::string ext = std::filesystem::path(spec).extension().string();
         std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char ch) { return std::tolower(ch); });
         if (ext == ".obj") scene = load_obj(spec);
-        else if (ext == ".gltf" || ext == ".glb") scene = load_gltf(spec);
+        else if (ext == ".gltf" || ext == ".glb") scene = load_gltf(spec, limits);
         else
             throw Error(spec + ": unknown model type '" + ext +
                         "' (valid: .obj, .gltf, .glb, or a built-in: sphere, torus, teapot)");
