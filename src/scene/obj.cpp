@@ -1,44 +1,548 @@
-// Wavefront OBJ through tinyobjloader: every shape becomes a mesh; polygons are triangulated.
+// Wavefront OBJ, glance's own parser: one pass over the text, every number through std::from_chars,
+// so a number parses completely or the file is refused as "<file>:<line>: <problem>". Read: v, vn,
+// vt (kept, not used yet), f (v, v/vt, v//vn, v/vt/vn; negative = relative), o and g (each starts a
+// new mesh). Everything else (mtllib, usemtl, s, l, p, vw, curves, comments) is skipped unparsed.
+// Polygons: quads split along the shorter valid diagonal, larger ones (up to 256 corners) by ear
+// clipping in the plane of Newell's normal.
 #include "glance/error.h"
 #include "glance/scene.h"
 
-#include <tiny_obj_loader.h>
-
 #include <glm/glm.hpp>
 
+#include <algorithm>
+#include <charconv>
 #include <cmath>
-#include <cstring>
+#include <cstdint>
+#include <cstdio>
 #include <fstream>
-#include <unordered_map>
+#include <memory>
+#include <string_view>
+#include <system_error>
 #include <utility>
+#include <vector>
 
 namespace glance {
 
 namespace {
-// glance reads positions, normals, faces and object/group names only. Every other statement
-// (texture coordinates, skin weights "vw", lines, points, materials, smoothing groups, free-form
-// curves) is dropped before tinyobjloader sees the text, so its parsers for features glance does
-// not use are never reached by hostile input (fuzzing found undefined behaviour in its "vw"
-// parser: a float converted to int out of range; tests/scene/regression/).
-std::string used_statements(const std::string& text) {
-    std::string out;
-    out.reserve(text.size());
-    std::size_t pos = 0;
-    while (pos < text.size()) {
-        std::size_t end = text.find_first_of("\r\n", pos); // tinyobjloader ends lines at \r too
-        if (end == std::string::npos) end = text.size();
-        std::size_t start = pos;
-        while (start < end && (text[start] == ' ' || text[start] == '\t')) ++start;
-        const auto is = [&](const char* kw) {
-            const std::size_t n = std::strlen(kw);
-            return end - start > n && text.compare(start, n, kw) == 0 && (text[start + n] == ' ' || text[start + n] == '\t');
-        };
-        if (is("v") || is("vn") || is("f") || is("o") || is("g")) out.append(text, start, end - start);
-        out.push_back('\n'); // keep line numbers
-        pos = end + 1;
+
+constexpr std::uint32_t kNone = 0xFFFFFFFFu; // no vt / vn on this corner
+constexpr std::size_t kMaxPolygon = 256;     // ear clipping is O(n^2): larger polygons are refused
+constexpr std::size_t kQuoteChars = 40;      // of an offending token, in messages
+
+bool is_blank(char c) { return c == ' ' || c == '\t'; }
+bool is_eol(char c) { return c == '\n' || c == '\r'; }
+
+/// A token for a one-line message: at most kQuoteChars, control and non-ASCII bytes as \xNN.
+std::string quote(std::string_view token) {
+    std::string out = "'";
+    for (std::size_t i = 0; i < token.size() && i < kQuoteChars; ++i) {
+        const unsigned char c = static_cast<unsigned char>(token[i]);
+        if (c >= 0x20 && c < 0x7f) {
+            out.push_back(char(c));
+        } else {
+            char buf[8];
+            std::snprintf(buf, sizeof buf, "\\x%02x", c);
+            out += buf;
+        }
     }
+    if (token.size() > kQuoteChars) out += "...";
+    out.push_back('\'');
     return out;
 }
+
+struct Corner {
+    std::uint32_t v, vt, vn; // 0-based; vt, vn may be kNone
+};
+
+enum Kind { kVertex, kTexcoord, kNormal };
+const char* const kSingular[] = {"vertex", "texture coordinate", "normal"};
+const char* const kPlural[] = {"vertices", "texture coordinates", "normals"};
+
+/// A positive index past the elements read so far: checked against the file's totals at the end
+/// (OBJ readers accept them, as tinyobjloader did). Only those above every earlier one are kept:
+/// the first index past the total is one of them, and repeats cost no memory.
+struct ForwardRef {
+    std::size_t line;
+    Kind kind;
+    long long index;
+};
+
+struct Shape {
+    std::string name;
+    std::size_t first_face, first_corner; // first_corner counts corners, for reserving
+};
+
+/// Corners in fixed blocks (no reallocation, no copying as the file grows). A face never straddles
+/// two blocks: it starts a new block when fewer than kMaxPolygon slots are left, a rule the reader
+/// repeats.
+constexpr std::size_t kBlock = std::size_t(1) << 16;
+class CornerStore {
+  public:
+    /// Room for kMaxPolygon corners of the next face.
+    Corner* next_face() {
+        if (kBlock - used_ < kMaxPolygon) {
+            blocks_.emplace_back(new Corner[kBlock]);
+            used_ = 0;
+        }
+        return blocks_.back().get() + used_;
+    }
+    void commit(std::size_t n) { used_ += n; }
+    const Corner* block(std::size_t i) const { return blocks_[i].get(); }
+
+  private:
+    std::vector<std::unique_ptr<Corner[]>> blocks_;
+    std::size_t used_ = kBlock;
+};
+class CornerReader {
+  public:
+    explicit CornerReader(const CornerStore& store) : store_(store) {}
+    const Corner* next_face(std::size_t n) {
+        if (kBlock - used_ < kMaxPolygon) {
+            ++block_;
+            used_ = 0;
+        }
+        const Corner* c = store_.block(block_) + used_;
+        used_ += n;
+        return c;
+    }
+
+  private:
+    const CornerStore& store_;
+    std::size_t block_ = std::size_t(-1), used_ = kBlock;
+};
+
+/// Pass 1: the text into positions, normals, texture coordinates and faces (corners resolved to
+/// 0-based indices), grouped by o/g.
+class Parser {
+  public:
+    Parser(const std::string& text, const std::string& name) : p_(text.data()), end_(text.data() + text.size()), name_(name) {
+        if (text.size() >= 3 && text.compare(0, 3, "\xEF\xBB\xBF") == 0) p_ += 3; // UTF-8 BOM
+        shapes.push_back({"", 0, 0});                                           // faces before any o/g
+    }
+
+    void run() {
+        while (p_ < end_) {
+            skip_blanks();
+            if (p_ < end_ && !is_eol(*p_)) statement();
+            while (p_ < end_ && !is_eol(*p_)) ++p_; // a comment after the values, or a skipped statement
+            if (p_ < end_) {
+                if (*p_ == '\r' && p_ + 1 < end_ && p_[1] == '\n') ++p_;
+                ++p_;
+                ++line_;
+            }
+        }
+        for (const ForwardRef& f : forward_) {
+            const std::size_t have = count(f.kind);
+            if (static_cast<unsigned long long>(f.index) > have)
+                fail_at(f.line, std::string("face refers to ") + kSingular[f.kind] + " " + std::to_string(f.index) +
+                                    ", but the file has " + std::to_string(have) + " " + kPlural[f.kind]);
+        }
+        if (positions.size() >= kNone || normals.size() >= kNone || texcoords.size() >= kNone)
+            fail_at(line_, "more than 2^32 - 2 vertices, normals or texture coordinates");
+    }
+
+    std::vector<glm::vec3> positions, normals, texcoords; // texcoords: (u, v, w), v and w default 0
+    CornerStore corners;
+    std::size_t corner_count = 0;
+    std::vector<std::uint16_t> face_sizes; // corners of each face, 3 to kMaxPolygon
+    std::vector<Shape> shapes;
+
+  private:
+    const char* p_;
+    const char* end_;
+    const std::string& name_;
+    std::size_t line_ = 1;
+    std::vector<ForwardRef> forward_;
+    long long forward_max_[3] = {0, 0, 0};
+
+    [[noreturn, gnu::cold, gnu::noinline]] void fail_at(std::size_t line, const std::string& problem) const {
+        throw Error(name_ + ":" + std::to_string(line) + ": " + problem);
+    }
+    [[noreturn, gnu::cold, gnu::noinline]] void fail(const std::string& problem) const { fail_at(line_, problem); }
+
+    std::size_t count(Kind k) const {
+        return k == kVertex ? positions.size() : k == kTexcoord ? texcoords.size() : normals.size();
+    }
+    void skip_blanks() {
+        while (p_ < end_ && is_blank(*p_)) ++p_;
+    }
+    bool delimiter(const char* q) const { return q == end_ || is_blank(*q) || is_eol(*q); }
+    /// After skip_blanks: nothing more to read on this line (its end, or a trailing comment).
+    bool statement_done() const { return p_ == end_ || is_eol(*p_) || *p_ == '#'; }
+    std::string_view token_at(const char* q) const {
+        const char* e = q;
+        while (!delimiter(e)) ++e;
+        return {q, std::size_t(e - q)};
+    }
+
+    void statement() {
+        const char c1 = p_ + 1 < end_ ? p_[1] : '\n';
+        switch (*p_) {
+        case 'v':
+            if (delimiter(p_ + 1)) {
+                ++p_;
+                vertex();
+            } else if ((c1 == 'n' || c1 == 't') && delimiter(p_ + 2)) {
+                p_ += 2;
+                if (c1 == 'n') {
+                    normal();
+                } else {
+                    texcoord();
+                }
+            }
+            return;
+        case 'f':
+            if (delimiter(p_ + 1)) {
+                ++p_;
+                face();
+            }
+            return;
+        case 'o':
+        case 'g':
+            if (is_blank(c1)) group(*p_);
+            return;
+        default:
+            return; // not used by glance: skipped without parsing
+        }
+    }
+
+    /// A complete, finite float; a leading '+' is allowed. Values below float's range become 0.
+    float number() {
+        const char* b = p_;
+        if (*b == '+' && b + 1 < end_ && b[1] != '-' && b[1] != '+') ++b;
+        float f = 0.0f;
+        const auto r = std::from_chars(b, end_, f);
+        if (r.ec != std::errc() || !delimiter(r.ptr) || !std::isfinite(f)) [[unlikely]]
+            f = unusual_number(b, r.ptr, r.ec);
+        p_ = r.ptr;
+        return f;
+    }
+    [[gnu::cold, gnu::noinline]] float unusual_number(const char* b, const char* stop, std::errc ec) const {
+        if (!delimiter(stop) || (ec != std::errc() && ec != std::errc::result_out_of_range))
+            fail(quote(token_at(p_)) + " is not a number");
+        if (ec == std::errc()) fail(quote(token_at(p_)) + " is not a finite number");
+        // Over- or underflow. An underflow (1e-50) is 0 to a float, as to any OBJ reader.
+        double d = 0.0;
+        const auto rd = std::from_chars(b, end_, d);
+        bool tiny = rd.ec == std::errc() && std::fabs(d) < 1.0;
+        if (rd.ec == std::errc::result_out_of_range) { // beyond double too: the exponent's sign says which
+            const std::string_view t = token_at(b);
+            const std::size_t e = t.find_first_of("eE");
+            tiny = e != std::string_view::npos && e + 1 < t.size() && t[e + 1] == '-';
+        }
+        if (!tiny) fail(quote(token_at(p_)) + " is out of range for a float");
+        return float(d);
+    }
+
+    /// Up to max_values numbers to the end of the statement; returns how many.
+    int numbers(float* out, int max_values, const char* statement, const char* form) {
+        int k = 0;
+        for (;;) {
+            skip_blanks();
+            if (statement_done()) return k;
+            if (k == max_values) [[unlikely]]
+                too_many_values(statement, max_values, form);
+            out[k++] = number();
+        }
+    }
+
+    [[noreturn, gnu::cold, gnu::noinline]] void too_many_values(const char* statement, int max_values, const char* form) const {
+        fail(std::string(statement) + " has more than " + std::to_string(max_values) + " values (" + form + "): " +
+             quote(token_at(p_)));
+    }
+    [[noreturn, gnu::cold, gnu::noinline]] void too_few_values(const char* statement, const char* form, int k) const {
+        fail(std::string(statement) + " needs " + form + ", but has " + std::to_string(k) + (k == 1 ? " value" : " values"));
+    }
+
+    void vertex() {
+        float c[7];
+        const int k = numbers(c, 7, "v", "x y z [w] [r g b]");
+        if (k < 3) [[unlikely]]
+            too_few_values("v", "x y z", k);
+        positions.emplace_back(c[0], c[1], c[2]); // w and colours are accepted and ignored
+    }
+    void normal() {
+        float c[3];
+        const int k = numbers(c, 3, "vn", "x y z");
+        if (k < 3) [[unlikely]]
+            too_few_values("vn", "x y z", k);
+        normals.emplace_back(c[0], c[1], c[2]);
+    }
+    void texcoord() {
+        float c[3] = {0.0f, 0.0f, 0.0f};
+        if (numbers(c, 3, "vt", "u [v [w]]") == 0) [[unlikely]]
+            too_few_values("vt", "u [v [w]]", 0);
+        texcoords.emplace_back(c[0], c[1], c[2]);
+    }
+
+    /// One index of a corner: a complete 64-bit integer, resolved to 0-based.
+    std::uint32_t index(const char* corner, Kind kind) {
+        const char* b = p_;
+        if (b < end_ && *b == '+' && b + 1 < end_ && b[1] != '-' && b[1] != '+') ++b;
+        long long raw = 0;
+        const auto r = std::from_chars(b, end_, raw);
+        if (r.ec != std::errc() || !(delimiter(r.ptr) || *r.ptr == '/')) [[unlikely]]
+            bad_corner(corner, r.ec);
+        p_ = r.ptr;
+        const std::size_t have = count(kind);
+        if (raw > 0 && static_cast<unsigned long long>(raw) <= have) [[likely]]
+            return std::uint32_t(raw - 1);
+        return other_index(raw, have, kind);
+    }
+    [[noreturn, gnu::cold, gnu::noinline]] void bad_corner(const char* corner, std::errc ec) const {
+        if (ec == std::errc::result_out_of_range) fail(quote(token_at(corner)) + " is not a valid index");
+        fail(quote(token_at(corner)) + " is not a face corner (v, v/vt, v//vn or v/vt/vn)");
+    }
+    /// Relative (negative), zero, or past the elements read so far (checked at the end).
+    [[gnu::noinline]] std::uint32_t other_index(long long raw, std::size_t have, Kind kind) {
+        if (raw > 0) {
+            if (raw > forward_max_[kind]) {
+                forward_max_[kind] = raw;
+                forward_.push_back({line_, kind, raw});
+            }
+            return std::uint32_t(std::min<long long>(raw - 1, kNone - 1));
+        }
+        if (raw == 0) fail(std::string("face refers to ") + kSingular[kind] + " 0, but OBJ indices start at 1");
+        if (raw >= -static_cast<long long>(have)) return std::uint32_t(static_cast<long long>(have) + raw);
+        fail(std::string("face refers to ") + kSingular[kind] + " " + std::to_string(raw) + ", but the file has " +
+             std::to_string(have) + " " + kPlural[kind] + " before this line");
+    }
+
+    void face() {
+        Corner* out = corners.next_face();
+        std::size_t n = 0; // corners past kMaxPolygon are read (and checked), not kept
+        for (;;) {
+            skip_blanks();
+            if (statement_done()) break;
+            const char* start = p_;
+            Corner c{index(start, kVertex), kNone, kNone};
+            if (p_ < end_ && *p_ == '/') {
+                ++p_;
+                if (p_ < end_ && *p_ == '/') {
+                    ++p_;
+                    c.vn = index(start, kNormal);
+                } else {
+                    c.vt = index(start, kTexcoord);
+                    if (p_ < end_ && *p_ == '/') {
+                        ++p_;
+                        c.vn = index(start, kNormal);
+                    }
+                }
+            }
+            if (!delimiter(p_)) [[unlikely]]
+                bad_corner(start, std::errc::invalid_argument);
+            if (n < kMaxPolygon) out[n] = c;
+            ++n;
+        }
+        if (n < 3 || n > kMaxPolygon) [[unlikely]]
+            bad_face_size(n);
+        corners.commit(n);
+        corner_count += n;
+        face_sizes.push_back(std::uint16_t(n));
+    }
+
+    [[noreturn, gnu::cold, gnu::noinline]] void bad_face_size(std::size_t n) const {
+        if (n < 3) fail("face with " + std::to_string(n) + (n == 1 ? " corner" : " corners") + " (at least 3)");
+        fail("polygon with " + std::to_string(n) + " corners (at most " + std::to_string(kMaxPolygon) + ")");
+    }
+
+    /// o NAME, g NAME...: a new mesh, named as tinyobjloader named its shapes (o: the rest of the
+    /// line; g: the names joined by single spaces).
+    void group(char keyword) {
+        const char* eol = p_;
+        while (eol < end_ && !is_eol(*eol)) ++eol;
+        std::string_view rest(p_ + 2, std::size_t(eol - (p_ + 2)));
+        rest = rest.substr(0, rest.find('\0'));
+        std::string name;
+        if (keyword == 'o') {
+            name = rest;
+        } else {
+            std::size_t i = 0;
+            while (i < rest.size()) {
+                while (i < rest.size() && is_blank(rest[i])) ++i;
+                std::size_t j = i;
+                while (j < rest.size() && !is_blank(rest[j])) ++j;
+                if (j > i) {
+                    if (!name.empty()) name.push_back(' ');
+                    name.append(rest.substr(i, j - i));
+                }
+                i = j;
+            }
+        }
+        if (shapes.back().first_face == face_sizes.size()) {
+            shapes.back().name = std::move(name); // no faces since the last o/g: that one makes no mesh
+        } else {
+            shapes.push_back({std::move(name), face_sizes.size(), corner_count});
+        }
+        p_ = eol;
+    }
+};
+
+/// (position, normal) -> mesh vertex, for one mesh at a time. The first normal seen with a
+/// position sits in a slot indexed by the position (no hashing, local in memory); other normals of
+/// that position go to an open-addressing table. Both are stamped per mesh, so nothing is cleared.
+class Welder {
+  public:
+    explicit Welder(std::size_t positions) : slots_(positions) {}
+    void next_mesh() {
+        ++stamp_;
+        live_ = 0;
+    }
+    /// The vertex of (v, vn) in this mesh, or `fresh` after recording it as that vertex.
+    std::uint32_t find_or_add(std::uint32_t v, std::uint32_t vn, std::uint32_t fresh) {
+        Slot& s = slots_[v];
+        if (s.stamp != stamp_) {
+            s = {stamp_, vn, fresh};
+            return fresh;
+        }
+        if (s.vn == vn) return s.id;
+        return find_or_add_other(std::uint64_t(v) << 32 | vn, fresh);
+    }
+
+  private:
+    struct Slot {
+        std::uint32_t stamp = 0, vn = 0, id = 0;
+    };
+    struct Entry {
+        std::uint64_t key = 0;
+        std::uint32_t id = 0, stamp = 0;
+    };
+    std::vector<Slot> slots_;
+    std::vector<Entry> table_; // size a power of two, at most half full of this mesh's entries
+    std::size_t live_ = 0;
+    std::uint32_t stamp_ = 0;
+
+    std::size_t home(std::uint64_t key) const {
+        return std::size_t((key * 0x9E3779B97F4A7C15ull) >> 32) & (table_.size() - 1);
+    }
+    std::uint32_t find_or_add_other(std::uint64_t key, std::uint32_t fresh) {
+        if (2 * (live_ + 1) > table_.size()) grow();
+        for (std::size_t i = home(key);; i = (i + 1) & (table_.size() - 1)) {
+            Entry& e = table_[i];
+            if (e.stamp != stamp_) { // empty, or left by an earlier mesh
+                e = {key, fresh, stamp_};
+                ++live_;
+                return fresh;
+            }
+            if (e.key == key) return e.id;
+        }
+    }
+    void grow() {
+        std::vector<Entry> old = std::move(table_);
+        table_.assign(std::max<std::size_t>(64, old.size() * 2), Entry{});
+        for (const Entry& e : old)
+            if (e.stamp == stamp_) {
+                std::size_t i = home(e.key);
+                while (table_[i].stamp == stamp_) i = (i + 1) & (table_.size() - 1);
+                table_[i] = e;
+            }
+    }
+};
+
+/// Ear clipping of a polygon (up to kMaxPolygon corners) in the plane of its Newell normal: O(n^2)
+/// at worst, O(n) for a convex one. Cutting an ear changes the flags of only its two neighbours,
+/// and only reflex corners can lie inside an ear, so only they are tested. Scratch space is reused.
+class Triangulator {
+  public:
+    /// Local corner triples, counter-clockwise about the normal, into tris (n - 2 of them); false
+    /// when the polygon is degenerate (no normal, or no ear left to cut).
+    bool run(const std::vector<glm::vec3>& positions, const Corner* c, int n, std::vector<std::uint16_t>& tris) {
+        tris.clear();
+        const std::size_t size = std::size_t(n);
+        x_.resize(size);
+        y_.resize(size);
+        prev_.resize(size);
+        next_.resize(size);
+        reflex_.resize(size);
+        ear_.resize(size);
+        removed_.assign(size, 0);
+        glm::dvec3 normal(0.0);
+        const glm::dvec3 origin = positions[c[0].v];
+        for (int i = 0; i < n; ++i) { // Newell's normal, about the first corner for precision
+            const glm::dvec3 a = glm::dvec3(positions[c[i].v]) - origin;
+            const glm::dvec3 b = glm::dvec3(positions[c[(i + 1) % n].v]) - origin;
+            normal += glm::dvec3((a.y - b.y) * (a.z + b.z), (a.z - b.z) * (a.x + b.x), (a.x - b.x) * (a.y + b.y));
+        }
+        const double len = glm::length(normal);
+        if (!(len > 0.0) || !std::isfinite(len)) return false;
+        normal /= len;
+        const glm::dvec3 u = glm::normalize(glm::cross(normal, std::abs(normal.x) > 0.9 ? glm::dvec3(0, 1, 0) : glm::dvec3(1, 0, 0)));
+        const glm::dvec3 w = glm::cross(normal, u); // (u, w, normal) right-handed: the polygon winds counter-clockwise
+        for (int i = 0; i < n; ++i) {
+            const glm::dvec3 d = glm::dvec3(positions[c[i].v]) - origin;
+            x_[i] = glm::dot(d, u);
+            y_[i] = glm::dot(d, w);
+            prev_[i] = std::uint16_t((i + n - 1) % n);
+            next_[i] = std::uint16_t((i + 1) % n);
+        }
+        refresh(0, n);
+        int remaining = n, i = 1, scanned = 0, refreshes = 0; // from corner 1: a convex polygon becomes a fan from 0
+        while (remaining > 3) {
+            if (ear_[i]) {
+                const int a = prev_[i], b = next_[i];
+                tris.insert(tris.end(), {std::uint16_t(a), std::uint16_t(i), std::uint16_t(b)});
+                next_[a] = std::uint16_t(b);
+                prev_[b] = std::uint16_t(a);
+                removed_[i] = 1;
+                --remaining;
+                update_reflex(a);
+                update_reflex(b);
+                ear_[a] = is_ear(a);
+                ear_[b] = is_ear(b);
+                i = b;
+                scanned = 0;
+                continue;
+            }
+            i = next_[i];
+            if (++scanned >= remaining) { // no ear flagged: refresh all flags (at most twice), then give up
+                if (refreshes++ == 2) return false;
+                refresh(i, remaining);
+                scanned = 0;
+            }
+        }
+        tris.insert(tris.end(), {std::uint16_t(prev_[i]), std::uint16_t(i), std::uint16_t(next_[i])});
+        return true;
+    }
+
+  private:
+    std::vector<double> x_, y_;
+    std::vector<std::uint16_t> prev_, next_, reflex_list_; // reflex_list_: may hold stale entries
+    std::vector<char> reflex_, ear_, removed_;            // reflex: interior angle >= 180 degrees (collinear included)
+
+    double cross(int a, int b, int c) const {
+        return (x_[b] - x_[a]) * (y_[c] - y_[a]) - (y_[b] - y_[a]) * (x_[c] - x_[a]);
+    }
+    bool convex(int i) const { return cross(prev_[i], i, next_[i]) > 0.0; }
+    bool same_point(int a, int b) const { return x_[a] == x_[b] && y_[a] == y_[b]; }
+    void update_reflex(int i) {
+        const bool r = !convex(i);
+        if (r && !reflex_[i]) reflex_list_.push_back(std::uint16_t(i));
+        reflex_[i] = r;
+    }
+    /// All flags of the `count` corners from `first` on, from scratch.
+    void refresh(int first, int count) {
+        reflex_list_.clear();
+        for (int k = 0, j = first; k < count; ++k, j = next_[j]) {
+            reflex_[j] = !convex(j);
+            if (reflex_[j]) reflex_list_.push_back(std::uint16_t(j));
+        }
+        for (int k = 0, j = first; k < count; ++k, j = next_[j]) ear_[j] = is_ear(j);
+    }
+    /// Convex, and no reflex corner inside or on the triangle (prev, i, next) other than at its corners.
+    bool is_ear(int i) const {
+        if (reflex_[i]) return false;
+        const int a = prev_[i], b = next_[i];
+        const double x0 = std::min({x_[a], x_[i], x_[b]}), x1 = std::max({x_[a], x_[i], x_[b]});
+        const double y0 = std::min({y_[a], y_[i], y_[b]}), y1 = std::max({y_[a], y_[i], y_[b]});
+        for (const int j : reflex_list_) {
+            if (x_[j] < x0 || x_[j] > x1 || y_[j] < y0 || y_[j] > y1) continue; // outside the triangle's box
+            if (!reflex_[j] || removed_[j] || j == a || j == b) continue;
+            if (same_point(j, a) || same_point(j, i) || same_point(j, b)) continue;
+            if (cross(a, i, j) >= 0.0 && cross(i, b, j) >= 0.0 && cross(b, a, j) >= 0.0) return false;
+        }
+        return true;
+    }
+};
 
 } // namespace
 
@@ -50,54 +554,63 @@ Scene load_obj(const std::string& path) {
 }
 
 Scene parse_obj(const std::string& text, const std::string& path) {
-    tinyobj::ObjReaderConfig config;
-    config.triangulate = true;
-    config.vertex_color = false;
-    tinyobj::ObjReader reader;
-    if (!reader.ParseFromString(used_statements(text), "", config)) {
-        const std::string why = first_line(reader.Error());
-        throw Error(path + ": cannot parse OBJ" + (why.empty() ? "" : ": " + why));
-    }
-    const tinyobj::attrib_t& attrib = reader.GetAttrib();
-    const long long nv = (long long)attrib.vertices.size() / 3, nn = (long long)attrib.normals.size() / 3;
+    Parser obj(text, path);
+    obj.run();
 
     Scene scene;
-    for (const tinyobj::shape_t& shape : reader.GetShapes()) {
+    Welder welder(obj.positions.size());
+    Triangulator triangulator;
+    std::vector<std::uint16_t> tris;
+    CornerReader corners(obj.corners);
+    for (std::size_t s = 0; s < obj.shapes.size(); ++s) {
+        const Shape& shape = obj.shapes[s];
+        const bool last = s + 1 == obj.shapes.size();
+        const std::size_t face_end = last ? obj.face_sizes.size() : obj.shapes[s + 1].first_face;
+        const std::size_t corner_end = last ? obj.corner_count : obj.shapes[s + 1].first_corner;
+        if (shape.first_face == face_end) continue;
         Mesh mesh;
         mesh.name = shape.name;
+        mesh.indices.reserve(3 * (corner_end - shape.first_corner - 2 * (face_end - shape.first_face)));
+        mesh.positions.reserve(std::min(obj.positions.size(), corner_end - shape.first_corner)); // a guess
+        mesh.normals.reserve(mesh.positions.capacity());
+        welder.next_mesh();
         bool has_normals = true;
-        std::unordered_map<std::uint64_t, std::uint32_t> remap; // (vertex, normal) -> mesh vertex
-        remap.reserve(shape.mesh.indices.size());
-        std::size_t offset = 0;
-        for (const unsigned char fv : shape.mesh.num_face_vertices) {
-            if (fv != 3) { // triangulation failed for this face: skip it, counted
-                offset += fv;
-                ++scene.report.degenerate_triangles;
-                continue;
+        const auto add = [&](const Corner& c) {
+            const bool normal_ok = c.vn != kNone;
+            has_normals = has_normals && normal_ok;
+            const std::uint32_t fresh = std::uint32_t(mesh.positions.size());
+            const std::uint32_t id = welder.find_or_add(c.v, c.vn, fresh);
+            if (id == fresh) {
+                mesh.positions.push_back(obj.positions[c.v]);
+                mesh.normals.push_back(normal_ok ? obj.normals[c.vn] : glm::vec3(0.0f));
             }
-            for (int k = 0; k < 3; ++k) {
-                const tinyobj::index_t idx = shape.mesh.indices[offset + k];
-                if (idx.vertex_index < 0 || idx.vertex_index >= nv)
-                    throw Error(path + ": face refers to vertex " + std::to_string(idx.vertex_index + 1) +
-                                ", but the file has " + std::to_string(nv));
-                const bool normal_ok = idx.normal_index >= 0 && idx.normal_index < nn;
-                has_normals = has_normals && normal_ok;
-                const std::uint64_t key = std::uint64_t(std::uint32_t(idx.vertex_index)) << 32 |
-                                          std::uint32_t(normal_ok ? idx.normal_index : -1);
-                auto [it, inserted] = remap.try_emplace(key, std::uint32_t(mesh.positions.size()));
-                if (inserted) {
-                    const float* v = &attrib.vertices[std::size_t(idx.vertex_index) * 3];
-                    mesh.positions.emplace_back(v[0], v[1], v[2]);
-                    if (normal_ok) {
-                        const float* n = &attrib.normals[std::size_t(idx.normal_index) * 3];
-                        mesh.normals.emplace_back(n[0], n[1], n[2]);
-                    } else {
-                        mesh.normals.emplace_back(0.0f);
-                    }
-                }
-                mesh.indices.push_back(it->second);
+            mesh.indices.push_back(id);
+        };
+        for (std::size_t f = shape.first_face; f < face_end; ++f) {
+            const int n = obj.face_sizes[f];
+            const Corner* c = corners.next_face(std::size_t(n));
+            if (n == 3) {
+                add(c[0]);
+                add(c[1]);
+                add(c[2]);
+            } else if (n == 4) {
+                // tinyobjloader's split, along the shorter diagonal, unless only the other one lies
+                // inside the quad (a concave quad)
+                const glm::vec3 p0 = obj.positions[c[0].v], p1 = obj.positions[c[1].v], p2 = obj.positions[c[2].v],
+                                p3 = obj.positions[c[3].v];
+                const glm::vec3 e02 = p2 - p0, e13 = p3 - p1;
+                bool split02 = glm::dot(e02, e02) < glm::dot(e13, e13);
+                const glm::vec3 normal = glm::cross(e02, e13);
+                const bool ok02 = glm::dot(glm::cross(p1 - p0, e02), normal) > 0.0f && glm::dot(glm::cross(e02, p3 - p0), normal) > 0.0f;
+                const bool ok13 = glm::dot(glm::cross(p1 - p0, p3 - p0), normal) > 0.0f && glm::dot(glm::cross(p2 - p1, e13), normal) > 0.0f;
+                if (split02 ? !ok02 && ok13 : !ok13 && ok02) split02 = !split02;
+                static constexpr int kSplit[2][6] = {{0, 1, 3, 1, 2, 3}, {0, 1, 2, 0, 2, 3}};
+                for (const int k : kSplit[split02]) add(c[k]);
+            } else if (triangulator.run(obj.positions, c, n, tris)) {
+                for (const std::uint16_t k : tris) add(c[k]);
+            } else { // degenerate polygon: skipped, its n - 2 triangles counted
+                scene.report.degenerate_triangles += n - 2;
             }
-            offset += 3;
         }
         if (mesh.indices.empty()) continue;
         if (!has_normals) {
