@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Runs one libFuzzer harness over its committed seed corpus for a time budget.
 #   fuzz/run.sh BUILD_DIR NAME SECONDS [WORK_DIR]
-# NAME is image, obj, gltf or cli_values. New inputs go to WORK_DIR/NAME (default: a temp
-# folder), crashes to WORK_DIR/artifacts/. Exits non-zero on any finding.
+# NAME is image, obj, gltf, cli_values, encode or render_options. New inputs go to WORK_DIR/NAME
+# (default: a temp folder), crashes to WORK_DIR/artifacts/. Exits non-zero on any finding.
 set -euo pipefail
 build=$1 name=$2 seconds=$3
 work=${4:-$(mktemp -d)}

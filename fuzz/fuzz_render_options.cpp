@@ -1,0 +1,207 @@
+// libFuzzer harness: the render path from option values to PNG bytes. The input is split at '\n'
+// into the values of glance render's options, in this order (a missing or empty line keeps the
+// option's default; for the optional ones, leaves it unset):
+//    0 --size         1 --spp          2 --fov          3 --camera-pos   4 --look-at
+//    5 --up           6 --blend        7 Fresnel: "ior:V", "f0:V" or "material:NAME" (any other
+//    text is given to --ior)           8 --diffuse      9 --specular    10 --shininess
+//   11 --background  12 --exposure    13 --tonemap     14 --env-rotate  15 --shadows (non-empty
+//   and not "0"/"off": on)            16 --env-range
+//   17 the scene: "sphere" (the built-in), "tri" (one triangle), or "x,y,z;x,y,z;x,y,z" (a
+//      triangle with those corners, each parsed as --camera-pos is; degenerate ones are removed
+//      and normals computed as the loaders do)
+//   18 the environment: "default" (make_default_environment(64)), or "r,g,b;R,G,B[;X,Y]": a
+//      16 × 8 map of sky colour r,g,b with one texel (X, Y) of R,G,B, read with strtof so NaN,
+//      ±inf and huge values reach glance::Environment as a map file's texels would
+//   19 the AOV: "fresnel", "diff" (Schlick error), anything else shaded.
+// The values go through the CLI's own glance::cli::parse_render_args (every parser and the
+// settings' validate()), then the size is clamped to 16 × 16 and spp to 4 so a run is fast,
+// glance::cli::place_camera frames the scene, and the image is rendered (one thread) and encoded
+// as PNG with the parsed exposure and tone map.
+//
+// Traps (crashes the fuzzer reports), besides the sanitizers: any abort (an Embree assertion),
+// an exception other than glance::Error, a rendered value that is NaN or infinite, an alpha
+// outside [0, 1], an image of another size or channel count, or PNG bytes that do not decode to
+// the image's size.
+#include "cli/commands.h"
+
+#include <glance/env.h>
+#include <glance/error.h>
+#include <glance/image.h>
+#include <glance/render.h>
+#include <glance/scene.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace {
+
+[[noreturn]] void fail(const char* what) {
+    std::fprintf(stderr, "fuzz_render_options: %s\n", what);
+    std::abort();
+}
+
+std::vector<std::string> split_lines(std::string_view in) {
+    std::vector<std::string> lines;
+    std::size_t start = 0;
+    while (start <= in.size() && lines.size() < 32) {
+        const std::size_t end = std::min(in.find('\n', start), in.size());
+        lines.emplace_back(in.substr(start, end - start));
+        start = end + 1;
+    }
+    return lines;
+}
+
+// Up to n floats separated by ',' (strtof: "nan", "inf", "1e999" all read); missing ones are 0.
+std::vector<float> raw_floats(const std::string& text, std::size_t n) {
+    std::vector<float> v(n, 0.0f);
+    const char* p = text.c_str();
+    for (std::size_t i = 0; i < n && *p; ++i) {
+        char* end = nullptr;
+        v[i] = std::strtof(p, &end);
+        if (end == p) break;
+        p = end;
+        if (*p == ',') ++p;
+    }
+    return v;
+}
+
+glance::Image small_map(const std::string& spec) {
+    static const glance::Image default_map = glance::make_default_environment(64);
+    if (spec.empty() || spec == "default") return default_map;
+    std::vector<std::string> parts;
+    std::size_t start = 0;
+    while (parts.size() < 3) {
+        const std::size_t end = std::min(spec.find(';', start), spec.size());
+        parts.push_back(spec.substr(start, end - start));
+        if (end == spec.size()) break;
+        start = end + 1;
+    }
+    const std::vector<float> sky = raw_floats(parts[0], 3);
+    const std::vector<float> sun = raw_floats(parts.size() > 1 ? parts[1] : "", 3);
+    const std::vector<float> at = raw_floats(parts.size() > 2 ? parts[2] : "", 2);
+    glance::Image map(16, 8, 3);
+    for (int y = 0; y < 8; ++y)
+        for (int x = 0; x < 16; ++x)
+            for (int c = 0; c < 3; ++c) map.at(x, y)[c] = sky[c];
+    const auto index = [](float f, int n) { return f >= 0.0f && f < float(n) ? int(f) : 0; };
+    float* texel = map.at(index(at[0], 16), index(at[1], 8));
+    for (int c = 0; c < 3; ++c) texel[c] = sun[c];
+    return map;
+}
+
+glance::Scene make_scene(const std::string& spec) {
+    glance::Scene scene;
+    if (spec.empty() || spec == "sphere") {
+        scene.spheres.push_back(glance::Sphere{});
+        return scene;
+    }
+    glance::Mesh mesh;
+    mesh.name = "triangle";
+    if (spec == "tri") {
+        mesh.positions = {{-1.0f, -1.0f, 0.0f}, {1.0f, -1.0f, 0.0f}, {0.0f, 1.0f, 0.0f}};
+    } else {
+        std::size_t start = 0;
+        for (int i = 0; i < 3; ++i) {
+            const std::size_t end = std::min(spec.find(';', start), spec.size());
+            mesh.positions.push_back(glance::cli::parse_vec3(spec.substr(start, end - start), "--triangle"));
+            start = std::min(end + 1, spec.size());
+        }
+    }
+    mesh.indices = {0, 1, 2};
+    glance::compute_smooth_normals(mesh, scene.report); // removes a degenerate triangle first
+    if (mesh.triangle_count() == 0) throw glance::Error("fuzz: nothing to render (no valid triangles)");
+    if (mesh.normals.size() != mesh.positions.size()) fail("compute_smooth_normals left normals missing");
+    scene.meshes.push_back(std::move(mesh));
+    return scene;
+}
+
+} // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+    const std::vector<std::string> line = split_lines(std::string_view(reinterpret_cast<const char*>(data), size));
+    const auto get = [&](std::size_t i) -> std::optional<std::string> {
+        if (i < line.size() && !line[i].empty()) return line[i];
+        return std::nullopt;
+    };
+    glance::cli::RenderArgs a;
+    a.model = "sphere";
+    a.env = "default";
+    a.threads = "1";
+    a.quiet = true;
+    if (auto v = get(0)) a.size = *v;
+    if (auto v = get(1)) a.spp = *v;
+    if (auto v = get(2)) a.fov = *v;
+    a.camera_pos = get(3);
+    a.look_at = get(4);
+    if (auto v = get(5)) a.up = *v;
+    if (auto v = get(6)) a.blend = *v;
+    if (auto v = get(7)) {
+        const std::string_view s = *v;
+        if (s.starts_with("f0:")) a.f0 = std::string(s.substr(3));
+        else if (s.starts_with("material:")) a.material = std::string(s.substr(9));
+        else a.ior = std::string(s.starts_with("ior:") ? s.substr(4) : s);
+    }
+    a.diffuse = get(8);
+    a.specular = get(9);
+    a.shininess = get(10);
+    if (auto v = get(11)) a.background = *v;
+    if (auto v = get(12)) a.exposure = *v;
+    a.tonemap = get(13);
+    if (auto v = get(14)) a.env_rotate = *v;
+    if (auto v = get(15)) a.shadows = *v != "0" && *v != "off";
+    if (auto v = get(16)) a.env_range = *v;
+    const std::string scene_spec = get(17).value_or("sphere");
+    const std::string env_spec = get(18).value_or("default");
+    const std::string aov = get(19).value_or("shaded");
+
+    try {
+        glance::cli::RenderJob job = glance::cli::parse_render_args(a);
+        glance::RenderSettings& s = job.settings;
+        s.width = std::min(s.width, 16);
+        s.height = std::min(s.height, 16);
+        s.spp = std::min(s.spp, 4);
+        s.threads = 1;
+        s.aov = aov == "fresnel" ? glance::Aov::Fresnel : aov == "diff" ? glance::Aov::SchlickError : glance::Aov::Shaded;
+        const glance::Scene scene = make_scene(scene_spec);
+        glance::Environment env(small_map(env_spec), job.env_rotate, "fuzz-env");
+        if (job.range == glance::EnvRange::Ldr) env = env.to_ldr();
+        glance::cli::place_camera(job, scene);
+        const glance::SceneAccel accel(scene);
+        const glance::Image img = glance::render(accel, env, s);
+
+        const bool transparent = s.background.kind == glance::Background::Kind::Transparent;
+        if (img.width != s.width || img.height != s.height || img.channels != (transparent ? 4 : 3) ||
+            img.pixels.size() != std::size_t(img.width) * img.height * img.channels)
+            fail("the image has another size or channel count than the settings");
+        for (std::size_t i = 0; i < img.pixels.size(); ++i) {
+            const float v = img.pixels[i];
+            if (!std::isfinite(v)) {
+                std::fprintf(stderr, "fuzz_render_options: pixel %zu channel %zu is %g\n", i / img.channels,
+                             i % img.channels, double(v));
+                fail("a rendered value is NaN or infinite");
+            }
+            if (transparent && i % 4 == 3 && !(v >= 0.0f && v <= 1.0f)) fail("alpha outside [0, 1]");
+        }
+        const std::vector<unsigned char> png = glance::encode_image(glance::ImageFormat::Png, img, job.output);
+        const glance::Image back = glance::decode_image(png, "fuzz.png");
+        if (back.width != img.width || back.height != img.height) fail("the PNG decodes to another size");
+        if (std::getenv("FUZZ_VERBOSE")) std::fprintf(stderr, "rendered %dx%d\n", img.width, img.height);
+    } catch (const glance::Error& e) {
+        static const bool verbose = std::getenv("FUZZ_VERBOSE") != nullptr; // to check what seeds reach
+        if (verbose) std::fprintf(stderr, "refused: %s\n", e.what());
+        return 0;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "fuzz_render_options: non-glance exception: %s\n", e.what());
+        std::abort();
+    }
+    return 0;
+}
