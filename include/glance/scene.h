@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace glance {
@@ -64,10 +65,10 @@ struct GltfLimits {
     std::uint64_t max_node_instances = std::uint64_t(1) << 22; ///< node visits, all instances counted
 };
 
-Scene load_obj(const std::string& path);
+Scene load_obj(const std::string& path, const ReadLimits& limits = {});
 Scene load_gltf(const std::string& path, const ReadLimits& limits = {});
 /// The same from memory (name for messages).
-Scene parse_obj(const std::string& text, const std::string& name);
+Scene parse_obj(std::string_view text, const std::string& name);
 /// A .gltf's external buffers are read through files (the policy, rooted at the model's
 /// folder); with files null only embedded (data: or GLB) buffers are allowed.
 Scene parse_gltf(const std::vector<unsigned char>& bytes, const std::string& name, bool binary,

@@ -131,7 +131,7 @@ Scene load_scene(const std::string& spec, const ReadLimits& limits) {
     } else {
         std::string ext = std::filesystem::path(spec).extension().string();
         std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char ch) { return std::tolower(ch); });
-        if (ext == ".obj") scene = load_obj(spec);
+        if (ext == ".obj") scene = load_obj(spec, limits);
         else if (ext == ".gltf" || ext == ".glb") scene = load_gltf(spec, limits);
         else
             throw Error(spec + ": unknown model type '" + ext +

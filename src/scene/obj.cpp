@@ -5,6 +5,7 @@
 // Polygons: quads split along the shorter valid diagonal, larger ones (up to 256 corners) by ear
 // clipping in the plane of Newell's normal.
 #include "glance/error.h"
+#include "glance/file_access.h"
 #include "glance/scene.h"
 
 #include <glm/glm.hpp>
@@ -14,7 +15,6 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
-#include <fstream>
 #include <memory>
 #include <string_view>
 #include <system_error>
@@ -115,7 +115,7 @@ class CornerReader {
 /// 0-based indices), grouped by o/g.
 class Parser {
   public:
-    Parser(const std::string& text, const std::string& name) : p_(text.data()), end_(text.data() + text.size()), name_(name) {
+    Parser(std::string_view text, const std::string& name) : p_(text.data()), end_(text.data() + text.size()), name_(name) {
         if (text.size() >= 3 && text.compare(0, 3, "\xEF\xBB\xBF") == 0) p_ += 3; // UTF-8 BOM
         shapes.push_back({"", 0, 0});                                           // faces before any o/g
     }
@@ -546,14 +546,12 @@ class Triangulator {
 
 } // namespace
 
-Scene load_obj(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw Error(path + ": cannot open");
-    const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-    return parse_obj(text, path);
+Scene load_obj(const std::string& path, const ReadLimits& limits) {
+    const std::vector<unsigned char> bytes = read_user_file(path, limits);
+    return parse_obj(std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()), path);
 }
 
-Scene parse_obj(const std::string& text, const std::string& path) {
+Scene parse_obj(std::string_view text, const std::string& path) {
     Parser obj(text, path);
     obj.run();
 

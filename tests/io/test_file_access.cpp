@@ -209,3 +209,16 @@ TEST(PrintableCli, FileNamesWithEscapesNeverReachTheTerminalRaw) {
     EXPECT_NE(r.err.find("\\e]0;pwned\\x07\\n.hdr"), std::string::npos) << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err; // one line
 }
+
+TEST(ReadUserFileCli, AModelOrMapThatIsADeviceIsRefusedAtOnce) {
+    // The review's /dev/zero as a model read until memory ran out.
+    test::ScratchDir dir;
+    symlink("/dev/zero", (dir / "zero.obj").c_str());
+    symlink("/dev/zero", (dir / "zero.hdr").c_str());
+    for (const std::string args : {"info zero.obj", "render zero.obj -o out.png -q", "render sphere --env zero.hdr -o out.png -q"}) {
+        const test::RunResult r = test::run_glance(args, dir.path.string());
+        EXPECT_EQ(r.status, 1) << args;
+        EXPECT_NE(r.err.find("is a character device, not a file"), std::string::npos) << args << ": " << r.err;
+    }
+    EXPECT_FALSE(std::filesystem::exists(dir / "out.png"));
+}
