@@ -1,4 +1,4 @@
-// libFuzzer harness: Wavefront OBJ through tinyobjloader and glance's mesh building.
+// libFuzzer harness: Wavefront OBJ through glance's parser, triangulation and mesh building.
 #include <glance/error.h>
 #include <glance/scene.h>
 
