@@ -12,6 +12,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cstdint>
 #include <limits>
 #include <random>
@@ -221,4 +222,18 @@ TEST(ReadUserFileCli, AModelOrMapThatIsADeviceIsRefusedAtOnce) {
         EXPECT_NE(r.err.find("is a character device, not a file"), std::string::npos) << args << ": " << r.err;
     }
     EXPECT_FALSE(std::filesystem::exists(dir / "out.png"));
+}
+
+TEST(ReadUserFileCli, AFourGigabyteSparseModelIsRefusedFromItsSize) {
+    // The review's 4 GiB sparse OBJ was parsed for 171 s; now its size is checked before reading.
+    test::ScratchDir dir;
+    {
+        std::ofstream touch(dir / "big.obj");
+    }
+    std::filesystem::resize_file(dir / "big.obj", std::uintmax_t(4) << 30);
+    const auto t0 = std::chrono::steady_clock::now();
+    const test::RunResult r = test::run_glance("info big.obj", dir.path.string());
+    EXPECT_EQ(r.status, 1);
+    EXPECT_NE(r.err.find("big.obj: is 4294967296 bytes, more than the input limit of 1024 MiB"), std::string::npos) << r.err;
+    EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(20));
 }
