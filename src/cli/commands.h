@@ -106,5 +106,13 @@ struct PlotArgs {
 int do_plot(const PlotArgs& args);
 
 std::string json_string(std::string_view s);
+/// Every number glance writes into JSON: %.<digits>g (or %.<digits>f with fixed, for --timings,
+/// which bench/render.sh reads as plain decimals), or null when v is NaN or infinite, which JSON
+/// cannot hold.
+std::string json_number(double v, int digits = 9, bool fixed = false);
+
+/// --exposure, stops: 2^exposure stays a normal, finite, non-zero float, so exposure × radiance
+/// is never NaN (it may round to infinity, which the tone map and the writers clamp).
+inline constexpr float kMinExposure = -64.0f, kMaxExposure = 64.0f;
 
 } // namespace glance::cli

@@ -74,6 +74,10 @@ Background parse_background(std::string_view text) {
     b.colour = parse_vec3(text, "--background");
     if (b.colour.x < 0.0f || b.colour.y < 0.0f || b.colour.z < 0.0f)
         throw Error(quoted("--background", text) + " must not be negative");
+    // Radiance like a map's texels: 1e6 is 30 times the built-in sun, far past any backdrop.
+    constexpr float kMaxBackground = 1e6f;
+    if (b.colour.x > kMaxBackground || b.colour.y > kMaxBackground || b.colour.z > kMaxBackground)
+        throw Error(quoted("--background", text) + " must be at most 1e6 in each component");
     return b;
 }
 

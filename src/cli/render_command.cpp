@@ -48,8 +48,8 @@ void add_render_options(CLI::App& cmd, RenderArgs& a, bool blend_and_range) {
     cmd.add_option("--specular", a.specular, "Blinn-Phong ks r,g,b (default 0.5,0.5,0.5)");
     cmd.add_option("--shininess", a.shininess, "Blinn-Phong exponent (default 80)");
     cmd.add_flag("--shadows", a.shadows, "Cast a shadow ray toward the light");
-    cmd.add_option("--background", a.background, "env | r,g,b | transparent")->capture_default_str();
-    cmd.add_option("--exposure", a.exposure, "Exposure in stops (all formats)")->capture_default_str();
+    cmd.add_option("--background", a.background, "env | r,g,b (each in [0, 1e6]) | transparent")->capture_default_str();
+    cmd.add_option("--exposure", a.exposure, "Exposure in stops, in [-64, 64] (all formats)")->capture_default_str();
     cmd.add_option("--tonemap", a.tonemap, "PNG tone map: none | reinhard | aces (default aces)");
     cmd.add_option("--threads", a.threads, "Worker threads (0 = all cores)")->capture_default_str();
     cmd.add_option("--max-side", a.max_side, "Refuse images (inputs and output) wider or taller than this")->capture_default_str();
@@ -85,6 +85,8 @@ RenderJob parse_render_args(const RenderArgs& a) {
     job.range = parse_env_range(a.env_range);
     job.env_rotate = parse_number(a.env_rotate, "--env-rotate");
     job.output.exposure = parse_number(a.exposure, "--exposure");
+    if (!(job.output.exposure >= kMinExposure && job.output.exposure <= kMaxExposure))
+        throw Error(fmt::format("--exposure: {:g} is outside [{:g}, {:g}] stops", job.output.exposure, kMinExposure, kMaxExposure));
     if (a.tonemap) job.output.tone_map = parse_tone_map(*a.tonemap);
     if (a.camera_pos) job.camera_pos = parse_vec3(*a.camera_pos, "--camera-pos");
     if (a.look_at) job.look_at = parse_vec3(*a.look_at, "--look-at");
@@ -106,7 +108,8 @@ void report_loading(const RenderArgs& a, const Scene& scene, const Environment& 
     if (scene.report.repaired_normals > 0)
         warn(a.quiet, fmt::format("{}: recomputed {} unusable normals", a.model, scene.report.repaired_normals));
     if (env.stats().replaced_texels > 0)
-        warn(a.quiet, fmt::format("{}: replaced {} NaN, infinite or negative values with 0", a.env, env.stats().replaced_texels));
+        warn(a.quiet, fmt::format("{}: replaced {} NaN, infinite, negative or out-of-range values", a.env,
+                                  env.stats().replaced_texels));
 }
 
 namespace {
@@ -155,11 +158,11 @@ int do_render(const RenderArgs& a) {
         std::string line = "{";
         double total = 0;
         for (const auto& [name, s] : stages) {
-            line += fmt::format("\"{}\": {:.6f}, ", name, s);
+            line += fmt::format("\"{}\": {}, ", name, json_number(s, 6, true));
             total += s;
         }
-        fmt::print(stderr, "timings: {}\"total\": {:.6f}, \"megapixels\": {:.6f}}}\n", line, total,
-                   double(job.settings.width) * job.settings.height / 1e6);
+        fmt::print(stderr, "timings: {}\"total\": {}, \"megapixels\": {}}}\n", line, json_number(total, 6, true),
+                   json_number(double(job.settings.width) * job.settings.height / 1e6, 6, true));
     }
     return 0;
 }
@@ -179,7 +182,7 @@ struct Panel {
 glm::vec3 false_colour(float t) {
     constexpr glm::vec3 stops[5] = {{0.267f, 0.005f, 0.329f}, {0.229f, 0.322f, 0.546f}, {0.128f, 0.567f, 0.551f},
                                     {0.369f, 0.789f, 0.383f}, {0.993f, 0.906f, 0.144f}};
-    t = std::clamp(t, 0.0f, 1.0f) * 4.0f;
+    t = (t > 0.0f ? std::min(t, 1.0f) : 0.0f) * 4.0f; // NaN to 0 before the index conversion
     const int i = std::min(int(t), 3);
     return glm::mix(stops[i], stops[i + 1], t - float(i));
 }
@@ -276,8 +279,13 @@ std::string json_string(std::string_view s) {
     return out + "\"";
 }
 
+std::string json_number(double v, int digits, bool fixed) {
+    if (!std::isfinite(v)) return "null";
+    return fixed ? fmt::format("{:.{}f}", v, digits) : fmt::format("{:.{}g}", v, digits);
+}
+
 namespace {
-std::string json_vec(glm::vec3 v) { return fmt::format("[{:.6g}, {:.6g}, {:.6g}]", v.x, v.y, v.z); }
+std::string json_vec(glm::vec3 v) { return fmt::format("[{}, {}, {}]", json_number(v.x, 6), json_number(v.y, 6), json_number(v.z, 6)); }
 
 // A model by its name (built-in or extension); anything else is read once as an image, so a
 // FIFO or standard input is not opened twice.
@@ -294,14 +302,15 @@ int info_command(const std::string& path, bool json) {
         const EnvStats& st = env.stats();
         const EnvLight& l = env.light();
         if (json) {
-            fmt::print("{{\n  \"file\": {},\n  \"width\": {},\n  \"height\": {},\n  \"min_luminance\": {:.6g},\n"
-                       "  \"max_luminance\": {:.6g},\n  \"dynamic_range_stops\": {:.4g},\n  \"sky_level\": {:.6g},\n"
+            fmt::print("{{\n  \"file\": {},\n  \"width\": {},\n  \"height\": {},\n  \"min_luminance\": {},\n"
+                       "  \"max_luminance\": {},\n  \"dynamic_range_stops\": {},\n  \"sky_level\": {},\n"
                        "  \"brightest_direction\": {},\n  \"light\": {{\n    \"direction\": {},\n    \"colour\": {},\n"
-                       "    \"irradiance\": {},\n    \"intensity\": {:.6g},\n    \"solid_angle_sr\": {:.6g}\n  }},\n"
+                       "    \"irradiance\": {},\n    \"intensity\": {},\n    \"solid_angle_sr\": {}\n  }},\n"
                        "  \"replaced_texels\": {}\n}}\n",
-                       json_string(path), env.image().width, env.image().height, st.min_luminance, st.max_luminance,
-                       st.dynamic_range_stops, st.sky_level, json_vec(l.direction), json_vec(l.direction),
-                       json_vec(l.colour()), json_vec(l.irradiance), l.intensity(), l.solid_angle, st.replaced_texels);
+                       json_string(path), env.image().width, env.image().height, json_number(st.min_luminance, 6),
+                       json_number(st.max_luminance, 6), json_number(st.dynamic_range_stops, 4), json_number(st.sky_level, 6),
+                       json_vec(l.direction), json_vec(l.direction), json_vec(l.colour()), json_vec(l.irradiance),
+                       json_number(l.intensity(), 6), json_number(l.solid_angle, 6), st.replaced_texels);
         } else {
             fmt::print("{}: environment map {}x{}\n  luminance {:.4g} .. {:.4g} ({:.1f} stops), sky level {:.4g}\n"
                        "  light toward {} (solid angle {:.3g} sr)\n  light irradiance {} (colour {}, intensity {:.4g})\n",

@@ -20,13 +20,18 @@ glm::vec3 rotate_y(glm::vec3 d, float a) {
     return {c * d.x + s * d.z, d.y, -s * d.x + c * d.z};
 }
 
-// NaN, Inf and negative radiance cannot be rendered; they become 0 and are counted.
+// NaN, Inf and negative radiance cannot be rendered; they become 0 and are counted. Finite
+// texels above detail::kMaxRadiance (a sum of them would overflow float, and the light search
+// would lose the brightest one) are lowered to it and counted too.
 long long sanitize(Image& map) {
     long long replaced = 0;
     for (float& v : map.pixels)
         if (!std::isfinite(v) || v < 0.0f) {
             replaced += !(v < 0.0f && v > -0.01f); // DWAB's small negative overshoot is not news
             v = 0.0f;
+        } else if (v > detail::kMaxRadiance) {
+            ++replaced;
+            v = detail::kMaxRadiance;
         }
     return replaced;
 }

@@ -45,7 +45,9 @@ LightRegion find_light(const Image& map, const std::vector<float>& y) {
     for (int j = 0; j < h; ++j) omega[j] = texel_solid_angle(j, w, h);
 
     // Steps 2 and 3: blurred maximum. The kernel is separable: a horizontal pass per row (ω is
-    // constant along a row), then the vertical pass weighted by each row's ω.
+    // constant along a row), then the vertical pass weighted by each row's ω. The horizontal sums
+    // are kept in float (half the memory of a large map) and are at most 16 × kMaxRadiance, far
+    // inside float's range; the vertical pass and every sum below are in double.
     std::vector<float> hx(y.size());
     for (int j = 0; j < h; ++j)
         for (int i = 0; i < w; ++i) {
@@ -142,7 +144,9 @@ EnvStats measure(const Image& map, const std::vector<float>& y, const std::vecto
                 zero += om;
                 continue;
             }
-            hist[std::clamp(int((std::log2(double(y[k])) - lo) / span * kBins), 0, kBins - 1)] += om;
+            // Clamped in double before the conversion to int (a value past int's range is UB).
+            const double bin = std::clamp((std::log2(double(y[k])) - lo) / span * kBins, 0.0, double(kBins - 1));
+            hist[int(bin)] += om;
         }
     }
     s.sky_level = s.max_luminance;

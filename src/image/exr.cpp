@@ -13,9 +13,11 @@
 #include <Iex.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <exception>
+#include <limits>
 #include <string>
 
 namespace glance::detail {
@@ -103,11 +105,22 @@ Image decode_exr(const std::string& path, const std::vector<unsigned char>& byte
     }
 }
 
+// The linear writers never write NaN or infinity (readers, compositors and glance's own loader
+// would take them as damage): NaN, which has no value to keep, is written as 0; ±inf (an
+// exposure that overflowed) and anything past the format's range as its largest finite value of
+// the same sign, here ±FLT_MAX, so an over-bright pixel stays the brightest instead of black.
+namespace {
+float finite_for_exr(float v) {
+    if (std::isnan(v)) return 0.0f;
+    return std::clamp(v, -std::numeric_limits<float>::max(), std::numeric_limits<float>::max());
+}
+} // namespace
+
 std::vector<unsigned char> encode_exr(const Image& image, float scale) {
     std::vector<float> data(image.pixels.size());
     for (std::size_t i = 0; i < data.size(); ++i) {
         const bool alpha = image.channels == 4 && i % 4 == 3;
-        data[i] = alpha ? image.pixels[i] : image.pixels[i] * scale;
+        data[i] = finite_for_exr(alpha ? image.pixels[i] : image.pixels[i] * scale);
     }
     std::vector<unsigned char> bytes;
     try {

@@ -50,7 +50,10 @@ std::vector<unsigned char> encode_png(const Image& image, const WriteOptions& op
     for (std::size_t i = 0; i < rgba.size(); ++i) {
         const bool alpha = image.channels == 4 && i % 4 == 3;
         const float v = alpha ? image.pixels[i] : tone_map(image.pixels[i] * scale, options.tone_map);
-        rgba[i] = to_code[std::size_t(std::lround(std::clamp(v, 0.0f, 1.0f) * float(kSteps)))];
+        // Into [0, 1] before rounding, NaN to 0 (std::clamp passes NaN through, and lround(NaN)
+        // is an index of 2^63): the table index is always in [0, kSteps].
+        const float unit = v > 0.0f ? std::min(v, 1.0f) : 0.0f;
+        rgba[i] = to_code[std::size_t(std::lround(unit * float(kSteps)))];
     }
     return detail::encode_png8(rgba, image.width, image.height, image.channels);
 }

@@ -5,10 +5,12 @@
 
 #include "glance/error.h"
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <limits>
 #include <string>
 
 namespace glance::detail {
@@ -67,6 +69,14 @@ Image decode_pfm(const std::string& path, const std::vector<unsigned char>& byte
     return img;
 }
 
+// Never NaN or infinity (as encode_exr): NaN is written as 0, ±inf and beyond as ±FLT_MAX.
+namespace {
+float finite_for_pfm(float v) {
+    if (std::isnan(v)) return 0.0f;
+    return std::clamp(v, -std::numeric_limits<float>::max(), std::numeric_limits<float>::max());
+}
+} // namespace
+
 std::vector<unsigned char> encode_pfm(const Image& image, float scale) {
     const std::string header = "PF\n" + std::to_string(image.width) + " " + std::to_string(image.height) + "\n-1.0\n";
     std::vector<unsigned char> out(header.begin(), header.end());
@@ -74,7 +84,7 @@ std::vector<unsigned char> encode_pfm(const Image& image, float scale) {
     for (int y = image.height - 1; y >= 0; --y)
         for (int x = 0; x < image.width; ++x)
             for (int c = 0; c < 3; ++c) {
-                std::uint32_t u = std::bit_cast<std::uint32_t>(image.at(x, y)[c] * scale);
+                std::uint32_t u = std::bit_cast<std::uint32_t>(finite_for_pfm(image.at(x, y)[c] * scale));
                 if constexpr (std::endian::native != std::endian::little) u = __builtin_bswap32(u);
                 const auto* b = reinterpret_cast<const unsigned char*>(&u);
                 out.insert(out.end(), b, b + 4);

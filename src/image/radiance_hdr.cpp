@@ -128,12 +128,17 @@ Image decode_radiance_hdr(const std::string& path, const std::vector<unsigned ch
     return img;
 }
 
+// RGBE holds no negatives, NaN or infinity, and its largest value is just under 2^127 (stb's
+// writer turns an exponent of 128, from FLT_MAX, into 0: black). As the other linear writers:
+// NaN and negatives are written as 0, +inf and anything past the range as that largest value.
+constexpr float kMaxRgbe = 0x1.fffffep126f;
+
 std::vector<unsigned char> encode_radiance_hdr(const Image& image, float scale) {
     std::vector<float> rgb(std::size_t(image.width) * image.height * 3);
     for (std::size_t i = 0, n = std::size_t(image.width) * image.height; i < n; ++i)
         for (int c = 0; c < 3; ++c) {
             const float v = image.pixels[i * image.channels + c] * scale;
-            rgb[i * 3 + c] = std::isfinite(v) && v > 0.0f ? v : 0.0f;
+            rgb[i * 3 + c] = v > 0.0f ? std::min(v, kMaxRgbe) : 0.0f; // NaN fails v > 0
         }
     std::vector<unsigned char> out;
     const auto sink = [](void* ctx, void* data, int size) {

@@ -11,12 +11,18 @@ float srgb_to_linear(float v) {
     return v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f);
 }
 float linear_to_srgb(float v) {
-    v = std::clamp(v, 0.0f, 1.0f);
+    v = v > 0.0f ? std::min(v, 1.0f) : 0.0f; // NaN to 0, as std::clamp would not
     return v <= 0.0031308f ? 12.92f * v : 1.055f * std::pow(v, 1.0f / 2.4f) - 0.055f;
 }
 
+// Every operator reaches 1.0f long before 2^32 (none at 1, ACES at about 12, Reinhard at about
+// 2^25), so clamping the input there changes no result, keeps ACES's x² far inside float's range
+// and gives +inf its limit, 1, instead of inf/inf = NaN. The result is in [0, 1] for every input.
+constexpr float kToneMapInputMax = 0x1p32f;
+
 float tone_map(float v, ToneMap op) {
     if (!(v > 0.0f)) return 0.0f; // negatives and NaN
+    v = std::min(v, kToneMapInputMax);
     switch (op) {
     case ToneMap::None: return std::min(v, 1.0f);
     case ToneMap::Reinhard: return v / (1.0f + v); // Reinhard et al. 2002, Eq. 3, per channel
