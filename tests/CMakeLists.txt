@@ -21,13 +21,13 @@ function(glance_test name)
 endfunction()
 
 glance_test(test_io io/test_file_access.cpp)
-glance_test(test_fresnel fresnel/test_fresnel.cpp)
+glance_test(test_fresnel fresnel/test_fresnel.cpp fresnel/test_fresnel_range.cpp)
 glance_test(test_image image/test_image.cpp image/test_finite_image.cpp image/test_allocation.cpp)
 glance_test(test_env env/test_env.cpp env/test_env_finite.cpp)
 glance_test(test_scene scene/test_scene.cpp scene/test_obj.cpp scene/test_gltf.cpp)
 glance_test(test_render render/test_render.cpp render/test_analytic_sphere.cpp)
 glance_test(test_cli cli/test_parse.cpp cli/test_bad_input.cpp cli/test_interrupt.cpp
-  cli/test_fresnel_command.cpp cli/test_compare_plot.cpp)
+  cli/test_fresnel_command.cpp cli/test_compare_plot.cpp cli/test_finite.cpp)
 glance_test(test_materials fresnel/test_materials.cpp)
 
 # Installs into a scratch prefix and builds a small program against find_package(glance).

@@ -16,9 +16,14 @@
 // branches are on edge cases (TIR, eta = 1) that a batch version turns into masks.
 #pragma once
 
+#include "glance/error.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdio>
+#include <string>
+#include <string_view>
 
 namespace glance::fresnel {
 
@@ -111,18 +116,25 @@ template <class T> constexpr T pow5(T x) {
     return x2 * x2 * x;
 }
 
-/// Schlick 1994, "An Inexpensive BRDF Model for Physically-based Rendering", Eq. 24:
-///   F = F0 + (1 − F0)(1 − c)^5.
-template <class T> constexpr T schlick(T f0, T cos_i) {
+/// |cos_i| clamped to [0, 1]: the two Schlick forms of F0 alone are symmetric in the side the
+/// light arrives from (F0 is the same from both sides), and 1 − c must stay in [0, 1].
+template <class T> constexpr T abs_cos(T cos_i) {
     const T c = clamp_cos(cos_i);
+    return c < T(0) ? -c : c;
+}
+
+/// Schlick 1994, "An Inexpensive BRDF Model for Physically-based Rendering", Eq. 24:
+///   F = F0 + (1 − F0)(1 − c)^5, with c = |cos_i|.
+template <class T> constexpr T schlick(T f0, T cos_i) {
+    const T c = abs_cos(cos_i);
     return f0 + (T(1) - f0) * pow5(T(1) - c);
 }
 
 /// Schlick with edge control: F = F0 + (F90 − F0)(1 − c)^5, where F90 is the reflectance at
 /// 90° (Filament F_Schlick(f0, f90, VoH); three.js). Olano's note prints F0 + F90(1 − c)^5,
-/// which is the same only if its F90 means F90 − F0.
+/// which is the same only if its F90 means F90 − F0. c = |cos_i|.
 template <class T> constexpr T schlick(T f0, T f90, T cos_i) {
-    const T c = clamp_cos(cos_i);
+    const T c = abs_cos(cos_i);
     return f0 + (f90 - f0) * pow5(T(1) - c);
 }
 
@@ -149,6 +161,9 @@ template <class T> inline T schlick_dielectric(T cos_i, T eta) {
 ///   Rp = Rs · (c²(a²+b²) − 2a c s² + s⁴) / (c²(a²+b²) + 2a c s² + s⁴)
 /// With k = 0 this is dielectric_sp (including TIR for eta < 1). cos_i is taken as |cos_i|:
 /// a conductor is opaque, so light always arrives from outside.
+/// The numerators are evaluated as sums of squares, (a − c)² + b² and (ac − s²)² + b²c², equal
+/// to the forms above but never negative (the differences cancelled to −1e-16 near eta = 1,
+/// k = 0) and never above their denominators, so both reflectances stay in [0, 1].
 template <class T> inline Polarized<T> conductor_sp(T cos_i, T eta, T k) {
     using std::abs;
     using std::sqrt;
@@ -158,15 +173,14 @@ template <class T> inline Polarized<T> conductor_sp(T cos_i, T eta, T k) {
     const T t0 = eta * eta - k * k - s2;
     const T a2b2 = sqrt(t0 * t0 + T(4) * eta * eta * k * k);
     const T a2 = T(0.5) * (a2b2 + t0);
+    const T b2h = T(0.5) * (a2b2 - t0);
     const T a = sqrt(a2 > T(0) ? a2 : T(0));
-    const T t1 = a2b2 + c2;
-    const T t2 = T(2) * a * c;
-    const T rs_den = t1 + t2;
-    const T rs = rs_den > T(0) ? (t1 - t2) / rs_den : T(1);
-    const T t3 = c2 * a2b2 + s2 * s2;
-    const T t4 = t2 * s2;
-    const T rp_den = t3 + t4;
-    const T rp = rp_den > T(0) ? rs * (t3 - t4) / rp_den : T(1);
+    const T b2 = b2h > T(0) ? b2h : T(0);
+    const T rs_den = (a + c) * (a + c) + b2;
+    const T rs = rs_den > T(0) ? ((a - c) * (a - c) + b2) / rs_den : T(1);
+    const T ac = a * c, b2c2 = b2 * c2;
+    const T rp_den = (ac + s2) * (ac + s2) + b2c2;
+    const T rp = rp_den > T(0) ? rs * (((ac - s2) * (ac - s2) + b2c2) / rp_den) : T(1);
     return {rs, rp};
 }
 
@@ -180,6 +194,44 @@ template <class T> inline T conductor(T cos_i, T eta, T k) {
 template <class T> constexpr T conductor_f0(T eta, T k) {
     return ((eta - T(1)) * (eta - T(1)) + k * k) / ((eta + T(1)) * (eta + T(1)) + k * k);
 }
+
+// ---- Parameter ranges ----------------------------------------------------------------------
+// One range per parameter, defined here and applied by every entry point: the library's
+// validate() (glance/render.h), glance render, glance fresnel and glance plot, and the table of
+// named materials (checked when it is compiled). Over these ranges every form in this header
+// returns a finite value in [0, 1] for every cos_i in [-1, 1], float or double, down to cos_i = 0
+// and denormal cosines (tests/fresnel/test_fresnel_range.cpp sweeps the edges). The index range
+// is symmetric under eta → 1/eta, which arrival from the other side applies; real materials lie
+// far inside it (dielectrics 1 to 4, metals' n 0.05 to 5 and k up to 10 in the visible).
+
+inline constexpr double kMinEta = 1e-3; ///< relative index eta (the real part for a conductor)
+inline constexpr double kMaxEta = 1e3;
+inline constexpr double kMaxK = 1e3; ///< extinction coefficient k in [0, kMaxK]
+/// F0 in [0, kMaxF0]: the reflectance at normal incidence of the largest index (0.996008), so
+/// the exact forms' index from F0 (ior_from_f0) is always in range. F90 is in [0, 1].
+inline constexpr double kMaxF0 = f0_from_ior(kMaxEta);
+
+namespace detail {
+inline std::string range_number(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.7g", v);
+    return buf;
+}
+inline void check_range(double v, double lo, double hi, std::string_view field, const char* range) {
+    if (!(v >= lo && v <= hi)) throw glance::Error(std::string(field) + ": " + range_number(v) + " is outside " + range);
+}
+} // namespace detail
+
+/// Throws glance::Error("<field>: <value> is outside [0.001, 1000]") unless eta is in range
+/// (NaN included). field names the parameter as the caller's user knows it ("ior", "--ior").
+inline void check_eta(double eta, std::string_view field = "ior") {
+    detail::check_range(eta, kMinEta, kMaxEta, field, "[0.001, 1000]");
+}
+inline void check_k(double k, std::string_view field = "k") { detail::check_range(k, 0.0, kMaxK, field, "[0, 1000]"); }
+inline void check_f0(double f0, std::string_view field = "f0") {
+    detail::check_range(f0, 0.0, kMaxF0, field, "[0, 0.996008] (F0 of the largest index, 1000)");
+}
+inline void check_f90(double f90, std::string_view field = "f90") { detail::check_range(f90, 0.0, 1.0, field, "[0, 1]"); }
 
 // ---- Batch forms -------------------------------------------------------------------------
 // The same physics over arrays, written without branches (TIR and clamping are selects) so the
@@ -246,10 +298,11 @@ template <class T> inline void conductor_batch(const T* __restrict cos_i, T eta,
         const T t0 = eta * eta - k * k - s2;
         const T a2b2 = sqrt(t0 * t0 + T(4) * eta * eta * k * k);
         const T a = sqrt(max(T(0.5) * (a2b2 + t0), T(0)));
-        const T t1 = a2b2 + c2, t2 = T(2) * a * c;
-        const T rs = (t1 - t2) / max(t1 + t2, tiny);
-        const T t3 = c2 * a2b2 + s2 * s2, t4 = t2 * s2;
-        const T rp = rs * (t3 - t4) / max(t3 + t4, tiny);
+        const T b2 = max(T(0.5) * (a2b2 - t0), T(0));
+        // As conductor_sp: numerators as sums of squares, so each ratio is in [0, 1].
+        const T rs = ((a - c) * (a - c) + b2) / max((a + c) * (a + c) + b2, tiny);
+        const T ac = a * c, b2c2 = b2 * c2;
+        const T rp = rs * (((ac - s2) * (ac - s2) + b2c2) / max((ac + s2) * (ac + s2) + b2c2, tiny));
         out[i] = T(0.5) * (rs + rp);
     }
 }

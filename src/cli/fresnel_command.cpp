@@ -27,7 +27,7 @@ struct Table {
 
     std::string render(const std::string& format) const {
         const auto cell = [](const std::variant<double, std::string>& v, bool json) {
-            if (const double* d = std::get_if<double>(&v)) return fmt::format("{:.9g}", *d);
+            if (const double* d = std::get_if<double>(&v)) return json ? json_number(*d) : fmt::format("{:.9g}", *d);
             return json ? json_string(std::get<std::string>(v)) : std::get<std::string>(v);
         };
         std::string out;
@@ -166,19 +166,19 @@ int do_fresnel(const FresnelArgs& a) {
     Surface s;
     if (a.ior) {
         const double eta = parse_real(*a.ior, "--ior");
-        if (!(eta > 0.0)) throw Error("--ior: must be positive");
+        fr::check_eta(eta, "--ior");
         s.eta[0] = eta;
     }
     if (a.f0) {
         const double f0 = parse_real(*a.f0, "--f0");
-        if (!(f0 >= 0.0 && f0 < 1.0)) throw Error("--f0: must be in [0, 1)");
+        fr::check_f0(f0, "--f0");
         if (model == "conductor") throw Error("--f0: a conductor needs --ior and --k (or --material)");
         s.f0 = f0;
         s.eta[0] = fr::ior_from_f0(f0);
     }
     if (a.k) {
         s.k[0] = parse_real(*a.k, "--k");
-        if (s.k[0] < 0.0) throw Error("--k: must not be negative");
+        fr::check_k(s.k[0], "--k");
     }
     if (a.material) {
         const OpticalMaterial& m = find_material(*a.material);
@@ -193,7 +193,7 @@ int do_fresnel(const FresnelArgs& a) {
     }
     if (model == "conductor") s.conductor = true;
     const double f90 = a.f90 ? parse_real(*a.f90, "--f90") : 1.0;
-    if (!(f90 >= 0.0 && f90 <= 1.0)) throw Error("--f90: must be in [0, 1]");
+    fr::check_f90(f90, "--f90");
     const std::vector<double> angles = parse_angles(a.angles, a.steps);
 
     Table t;
@@ -204,7 +204,7 @@ int do_fresnel(const FresnelArgs& a) {
     if (polarized) t.columns.insert(t.columns.end(), {"F_s", "F_p"});
     t.meta = {{"model", json_string(model)}};
     if (a.material) t.meta.push_back({"material", json_string(*a.material)});
-    if (s.channels == 1) t.meta.push_back({"ior", fmt::format("{:.9g}", s.eta[0])});
+    if (s.channels == 1) t.meta.push_back({"ior", json_number(s.eta[0])});
 
     for (const double deg : angles) {
         const double c = deg_to_cos(deg);

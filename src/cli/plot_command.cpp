@@ -156,7 +156,7 @@ int do_plot(const PlotArgs& a) {
     if (!a.iors.empty())
         for (const std::string& s : split(a.iors)) {
             const double eta = parse_number(s, "--ior");
-            if (!(eta > 0.0 && eta < 100.0)) throw Error("--ior: '" + s + "' must be in (0, 100)");
+            fr::check_eta(eta, "--ior");
             curves.push_back({fmt::format("n = {:g}", eta), palette(int(curves.size())), eta, 0.0, false});
         }
     if (a.materials)

@@ -35,18 +35,19 @@ void add_render_options(CLI::App& cmd, RenderArgs& a, bool blend_and_range) {
     cmd.add_option("--size", a.size, blend_and_range ? "Image size WIDTHxHEIGHT" : "Size of each panel WIDTHxHEIGHT")
         ->capture_default_str();
     cmd.add_option("--spp", a.spp, "Stratified samples per pixel (1 = pixel centre)")->capture_default_str();
-    cmd.add_option("--fov", a.fov, "Vertical field of view, degrees")->capture_default_str();
-    cmd.add_option("--camera-pos", a.camera_pos, "Camera position x,y,z (default: on +Z, framing the model)");
-    cmd.add_option("--look-at", a.look_at, "Point the camera looks at x,y,z (default: the model's centre)");
+    cmd.add_option("--fov", a.fov, "Vertical field of view, degrees, in [0.01, 179]")->capture_default_str();
+    cmd.add_option("--camera-pos", a.camera_pos,
+                   "Camera position x,y,z (default: on +Z, framing the model); within 1e5 model radii of its centre");
+    cmd.add_option("--look-at", a.look_at, "Point the camera looks at x,y,z (default: the model's centre); same range");
     cmd.add_option("--up", a.up, "Camera up vector x,y,z")->capture_default_str();
     if (blend_and_range)
         cmd.add_option("--blend", a.blend, "constant:K | exact | cook-torrance | schlick | schlick:F90")->capture_default_str();
-    cmd.add_option("--ior", a.ior, "Relative index of refraction eta (default 1.5)");
-    cmd.add_option("--f0", a.f0, "Reflectance at normal incidence, instead of --ior");
+    cmd.add_option("--ior", a.ior, "Relative index of refraction eta in [0.001, 1000] (default 1.5)");
+    cmd.add_option("--f0", a.f0, "Reflectance at normal incidence in [0, 0.996], instead of --ior");
     cmd.add_option("--material", a.material, "Named material, instead of --ior (see glance fresnel --help)");
-    cmd.add_option("--diffuse", a.diffuse, "Blinn-Phong kd r,g,b (default 0.3,0.05,0.035)");
-    cmd.add_option("--specular", a.specular, "Blinn-Phong ks r,g,b (default 0.5,0.5,0.5)");
-    cmd.add_option("--shininess", a.shininess, "Blinn-Phong exponent (default 80)");
+    cmd.add_option("--diffuse", a.diffuse, "Blinn-Phong kd r,g,b, each in [0, 1] (default 0.3,0.05,0.035)");
+    cmd.add_option("--specular", a.specular, "Blinn-Phong ks r,g,b, each in [0, 1] (default 0.5,0.5,0.5)");
+    cmd.add_option("--shininess", a.shininess, "Blinn-Phong exponent in [0, 1e6] (default 80)");
     cmd.add_flag("--shadows", a.shadows, "Cast a shadow ray toward the light");
     cmd.add_option("--background", a.background, "env | r,g,b (each in [0, 1e6]) | transparent")->capture_default_str();
     cmd.add_option("--exposure", a.exposure, "Exposure in stops, in [-64, 64] (all formats)")->capture_default_str();
@@ -69,8 +70,14 @@ RenderJob parse_render_args(const RenderArgs& a) {
     s.blend = parse_blend(a.blend);
     if (int(a.ior.has_value()) + int(a.f0.has_value()) + int(a.material.has_value()) > 1)
         throw Error("--ior, --f0 and --material: give only one of them");
-    if (a.ior) s.material.ior = parse_number(*a.ior, "--ior");
-    if (a.f0) s.material.f0 = parse_number(*a.f0, "--f0");
+    if (a.ior) {
+        s.material.ior = parse_number(*a.ior, "--ior");
+        fresnel::check_eta(s.material.ior, "--ior");
+    }
+    if (a.f0) {
+        s.material.f0 = parse_number(*a.f0, "--f0");
+        fresnel::check_f0(*s.material.f0, "--f0");
+    }
     if (a.material) apply_named_material(s.material, *a.material);
     if (a.diffuse) s.material.diffuse = parse_vec3(*a.diffuse, "--diffuse");
     if (a.specular) s.material.specular = parse_vec3(*a.specular, "--specular");

@@ -3,6 +3,7 @@
 #include "glance/materials.h"
 
 #include "glance/error.h"
+#include "glance/fresnel.h"
 
 #include <algorithm>
 #include <array>
@@ -37,6 +38,17 @@ constexpr std::array kMaterials = {
     OpticalMaterial{"copper", true, 0.0f, {0.217f, 0.958f, 1.166f}, {3.638f, 2.577f, 2.394f}, "pbrt-v4 spectrum.cpp Cu_eta/Cu_k at 650/550/450 nm"},
     OpticalMaterial{"aluminium", true, 0.0f, {1.475f, 0.959f, 0.618f}, {7.794f, 6.687f, 5.469f}, "pbrt-v4 spectrum.cpp Al_eta/Al_k at 650/550/450 nm"},
 };
+
+// Every entry lies in the parameter ranges of glance/fresnel.h, so a named material never needs
+// the checks that user-given indices get.
+constexpr bool in_fresnel_range(const OpticalMaterial& m) {
+    const auto eta_ok = [](double v) { return v >= fresnel::kMinEta && v <= fresnel::kMaxEta; };
+    const auto k_ok = [](double v) { return v >= 0.0 && v <= fresnel::kMaxK; };
+    if (!m.conductor) return eta_ok(m.ior);
+    return eta_ok(m.eta.x) && eta_ok(m.eta.y) && eta_ok(m.eta.z) && k_ok(m.k.x) && k_ok(m.k.y) && k_ok(m.k.z);
+}
+static_assert(std::all_of(kMaterials.begin(), kMaterials.end(), in_fresnel_range),
+              "a named material lies outside the Fresnel parameter ranges");
 
 struct Alias {
     std::string_view alias, name;

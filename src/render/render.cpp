@@ -5,6 +5,7 @@
 #include "glance/materials.h"
 
 #include <embree3/rtcore.h>
+#include <fmt/core.h>
 #include <glm/glm.hpp>
 #include <tbb/blocked_range.h>
 #include <tbb/global_control.h>
@@ -127,8 +128,16 @@ void validate(const RenderSettings& s) {
     if (!in_unit(s.material.diffuse)) throw Error("--diffuse: each component must be in [0, 1]");
     if (!in_unit(s.material.specular)) throw Error("--specular: each component must be in [0, 1]");
     if (!(s.material.shininess >= 0.0f && s.material.shininess <= 1e6f)) throw Error("--shininess: must be in [0, 1e6]");
-    if (!(s.material.ior > 0.0f && s.material.ior < 1e3f)) throw Error("--ior: must be a positive number below 1000");
-    if (s.material.f0 && !(*s.material.f0 >= 0.0f && *s.material.f0 < 1.0f)) throw Error("--f0: must be in [0, 1)");
+    // The Fresnel parameters, in the one set of ranges of glance/fresnel.h.
+    fresnel::check_eta(s.material.ior, "ior");
+    if (s.material.f0) fresnel::check_f0(*s.material.f0, "f0");
+    if (s.material.conductor)
+        for (int i = 0; i < 3; ++i) {
+            fresnel::check_eta(s.material.conductor->eta[i], "conductor eta");
+            fresnel::check_k(s.material.conductor->k[i], "conductor k");
+        }
+    fresnel::check_f90(s.blend.f90, "blend f90");
+    fresnel::check_f90(s.blend.constant, "blend constant");
     if (s.threads < 0 || s.threads > 1024) throw Error("--threads: must be between 0 (all cores) and 1024");
     if (s.material.conductor && s.blend.mode == BlendMode::CookTorrance)
         throw Error("--blend cook-torrance: the closed form is for dielectrics; use exact or schlick for a conductor");
@@ -236,6 +245,43 @@ glm::vec3 aov_value(const RenderSettings& s, float c) {
     return glm::abs(blend_factor(schlick, s.material, c) - blend_factor(exact, s.material, c));
 }
 
+// ---- The camera against the scene, and the rays handed to Embree ---------------------------
+// Embree asserts (SIGABRT) on a ray whose origin or direction has a component beyond 1.844e18
+// (its FLT_LARGE) or whose tnear/tfar is NaN. glance's rays: origins within kMaxRayCoordinate,
+// unit directions built in double from a validated camera, tnear 0, tfar +inf (which Embree
+// accepts). Float resolution at the camera's distance must also stay well below the scene's
+// size, so the camera position and look-at point must lie within kMaxCameraDistance scene radii
+// of the scene's centre; the radius counts as at least kMinSceneRadius, so a tiny scene can still
+// be seen from up to 100 units away.
+constexpr double kMaxRayCoordinate = 1e18;
+constexpr double kMaxCameraDistance = 1e5; // scene radii
+constexpr double kMinSceneRadius = 1e-3;
+
+bool traceable(glm::vec3 p) {
+    return std::abs(p.x) <= float(kMaxRayCoordinate) && std::abs(p.y) <= float(kMaxRayCoordinate) &&
+           std::abs(p.z) <= float(kMaxRayCoordinate); // false for NaN
+}
+
+// The bounding sphere in double (a float radius overflows for coordinates past 1e19).
+double scene_radius(const Bounds& b) { return b.valid() ? 0.5 * glm::length(glm::dvec3(b.hi) - glm::dvec3(b.lo)) : 0.0; }
+
+void check_camera_placement(const Camera& cam, const Bounds& bounds) {
+    const glm::dvec3 centre = 0.5 * (glm::dvec3(bounds.lo) + glm::dvec3(bounds.hi));
+    const double radius = std::max(scene_radius(bounds), kMinSceneRadius);
+    const double limit = kMaxCameraDistance * radius;
+    const auto check = [&](glm::vec3 p, const char* field) {
+        const std::string where = fmt::format("{}: ({:g}, {:g}, {:g})", field, p.x, p.y, p.z);
+        if (!traceable(p)) throw Error(fmt::format("{} has a coordinate beyond ±{:g}, outside the tracer's range", where, kMaxRayCoordinate));
+        if (!bounds.valid()) return;
+        const double d = glm::length(glm::dvec3(p) - centre);
+        if (!(d <= limit))
+            throw Error(fmt::format("{} is {:.3g} from the scene's centre, more than {:g} times the scene's radius ({:.3g})",
+                                    where, d, kMaxCameraDistance, radius));
+    };
+    check(cam.position, "camera position");
+    check(cam.look_at, "look-at");
+}
+
 void finish_tile(std::atomic<int>& done, int total, std::mutex& m, const RenderSettings& s) {
     const int finished = ++done;
     if (s.progress) {
@@ -266,12 +312,15 @@ Image render(const SceneAccel& accel, const Environment& env, const RenderSettin
     const bool transparent = s.background.kind == Background::Kind::Transparent;
     Image img(s.width, s.height, transparent ? 4 : 3);
     const Camera& cam = s.camera;
-    const glm::vec3 w = glm::normalize(cam.position - cam.look_at);
-    const glm::vec3 u = glm::normalize(glm::cross(cam.up, w));
-    const glm::vec3 v = glm::cross(w, u);
+    check_camera_placement(cam, scene.bounds());
+    // The camera's frame in double: validate() guarantees a non-zero view and an up vector not
+    // along it, and no finite float input overflows or underflows a squared length there.
+    const glm::dvec3 wd = glm::normalize(glm::dvec3(cam.position) - glm::dvec3(cam.look_at));
+    const glm::dvec3 ud = glm::normalize(glm::cross(glm::dvec3(cam.up), wd));
+    const glm::vec3 w(wd), u(ud), v(glm::cross(wd, ud));
     const float tan_half = std::tan(0.5f * cam.fov_deg * kPi / 180.0f);
     const float aspect = float(s.width) / float(s.height);
-    const float eps = 1e-4f * std::max(scene.bounds().radius(), 1e-3f);
+    const float eps = float(1e-4 * std::clamp(scene_radius(scene.bounds()), 1e-3, kMaxRayCoordinate * 1e-6));
     const glm::vec3 light_dir = env.light().direction;
 
     // Per tile: all primary rays as one coherent stream (rtcIntersect1M), then the shadow rays
@@ -346,6 +395,7 @@ Image render(const SceneAccel& accel, const Environment& env, const RenderSettin
                 normal[i] = nrm;
                 if (!s.shadows || glm::dot(nrm, light_dir) <= 0.0f) continue;
                 const glm::vec3 o = p + eps * nrm;
+                if (!traceable(o)) continue; // a hit on geometry past the tracer's range: left lit
                 RTCRay& r = shadow[n_shadow];
                 r.org_x = o.x, r.org_y = o.y, r.org_z = o.z;
                 r.dir_x = light_dir.x, r.dir_y = light_dir.y, r.dir_z = light_dir.z;

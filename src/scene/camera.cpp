@@ -1,6 +1,7 @@
 #include "glance/error.h"
 #include "glance/scene.h"
 
+#include <fmt/core.h>
 #include <glm/glm.hpp>
 
 #include <algorithm>
@@ -11,18 +12,35 @@ namespace glance {
 
 namespace {
 bool finite(glm::vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+double max_abs(glm::vec3 v) { return std::max({std::abs(double(v.x)), std::abs(double(v.y)), std::abs(double(v.z))}); }
+
+// The field of view, degrees: 0.01° still frames a scene from 1.2e4 radii (inside render's
+// limit of 1e5 radii); 179° keeps tan(fov/2) at 115, so the outermost rays stay finite.
+constexpr float kMinFovDeg = 0.01f, kMaxFovDeg = 179.0f;
+// Position and look-at must differ by this fraction of their distance from the origin (about
+// eight float steps there), or the view direction is rounding noise.
+constexpr double kMinSeparation = 1e-6;
 } // namespace
 
 void Camera::validate() const {
     if (!finite(position)) throw Error("--camera-pos: must be finite");
     if (!finite(look_at)) throw Error("--look-at: must be finite");
     if (!finite(up)) throw Error("--up: must be finite");
-    if (!(fov_deg > 0.0f && fov_deg < 180.0f)) throw Error("--fov: must be between 0 and 180 degrees (exclusive)");
-    const glm::vec3 view = look_at - position;
-    if (!(glm::length(view) > 0.0f)) throw Error("--camera-pos and --look-at: must differ");
-    if (!(glm::length(up) > 0.0f)) throw Error("--up: must not be zero");
-    const float c = std::abs(glm::dot(glm::normalize(view), glm::normalize(up)));
-    if (!(c < 0.9999f)) throw Error("--up: must not be parallel to the view direction");
+    if (!(fov_deg >= kMinFovDeg && fov_deg <= kMaxFovDeg))
+        throw Error(fmt::format("fov: {:g} degrees is outside [{:g}, {:g}]", fov_deg, kMinFovDeg, kMaxFovDeg));
+    // In double, where no finite float vector's squared length overflows or underflows.
+    const glm::dvec3 view = glm::dvec3(look_at) - glm::dvec3(position);
+    const double distance = glm::length(view);
+    if (!(distance > 0.0)) throw Error("--camera-pos and --look-at: must differ");
+    const double magnitude = std::max(max_abs(position), max_abs(look_at));
+    if (distance < kMinSeparation * magnitude)
+        throw Error(fmt::format("camera position and look-at: {:.3g} apart, less than {:g} of their distance from the "
+                                "origin ({:.3g}), too close for a view direction",
+                                distance, kMinSeparation, magnitude));
+    const glm::dvec3 up_d(up);
+    if (!(glm::length(up_d) > 0.0)) throw Error("--up: must not be zero");
+    const double c = std::abs(glm::dot(view / distance, glm::normalize(up_d)));
+    if (!(c < 0.9999)) throw Error("--up: must not be parallel to the view direction");
 }
 
 Camera frame_bounds(const Bounds& bounds, float fov_deg, float aspect) {
