@@ -52,7 +52,7 @@ struct EnvStats {
     float min_luminance = 0.0f, max_luminance = 0.0f;
     float dynamic_range_stops = 0.0f; ///< log2(max / smallest positive luminance)
     float sky_level = 0.0f;           ///< 95th percentile (by solid angle) of luminance outside the light
-    long long replaced_texels = 0;    ///< NaN, Inf or negative values set to 0 on load
+    long long replaced_texels = 0;    ///< NaN, Inf or negative values set to 0, and values above 2^104 lowered to it, on load
 };
 
 enum class EnvRange { Hdr, Ldr };

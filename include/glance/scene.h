@@ -90,7 +90,8 @@ struct Camera {
     float fov_deg = 40.0f; ///< vertical
 
     /// Throws glance::Error if the camera is degenerate (non-finite, position = look-at,
-    /// up parallel to the view direction, fov outside (0, 180)).
+    /// up parallel to the view direction, fov outside [0.01, 179] degrees); render() also
+    /// refuses positions farther than 1e5 scene radii from the scene.
     void validate() const;
 };
 
