@@ -4,7 +4,14 @@
 // JPEG) are taken as sRGB and decoded to linear on load. Writers pick the format from the file
 // extension: .png (exposure, tone map, sRGB, 8 bits) and the linear .exr, .hdr and .pfm (radiance
 // × 2^exposure, no tone map). Every write goes to a temporary file in the target folder that is
-// renamed over the target only once complete, so a failure never leaves a half-written image.
+// written through its descriptor, fsync'ed, and renamed over the target only once complete (the
+// folder is then fsync'ed), so a failure never leaves a half-written image. The writer's policy:
+// a symbolic link is followed and the file it points to replaced (the link stays a link); a
+// dangling link is refused; an existing target must be a regular file (devices, FIFOs, sockets
+// and folders are refused); the real user must be able to write it (access(2)) and to write and
+// search its folder, and the sticky-folder rule is kept; the new file keeps the old one's
+// permission bits (setuid/setgid dropped) and, as root, its owner and group; a new file gets
+// 0666 & ~umask. Replacing a file with several hard links leaves the other names on the old data.
 #pragma once
 
 #include <cstddef>
@@ -62,7 +69,8 @@ enum class ImageFormat { Png, Exr, Hdr, Pfm };
 /// The output format for a path, from its extension; throws glance::Error for any other.
 ImageFormat format_from_path(const std::string& path);
 
-/// Writes atomically (temporary file, then rename). Throws glance::Error on failure.
+/// Writes atomically by the policy above. Throws glance::Error on any refusal or failure; the old
+/// target is then untouched and no temporary file remains.
 void write_image(const std::string& path, const Image& image, const WriteOptions& options = {});
 
 /// The two halves of write_image, for callers that time them: the file's bytes in memory, and
@@ -70,15 +78,26 @@ void write_image(const std::string& path, const Image& image, const WriteOptions
 std::vector<unsigned char> encode_image(ImageFormat format, const Image& image, const WriteOptions& options = {});
 void write_file(const std::string& path, const std::vector<unsigned char>& bytes);
 
-/// Writes a text file atomically (temporary file, then rename). Throws glance::Error on failure.
+/// Writes a text file atomically by the same policy. Throws glance::Error on failure.
 void write_text_atomic(const std::string& path, std::string_view text);
 
-/// Throws glance::Error if a file cannot be created at path (checked before long work starts).
+/// Throws glance::Error("<path>: <reason>") for every refusal of the policy that can be known
+/// before the data exists (what the target is, a dangling link, access, the sticky rule, the
+/// name's length), then creates and removes a temporary file beside the target. Call it before
+/// long work starts.
 void check_writable(const std::string& path);
 
-/// Installs SIGINT and SIGTERM handlers that remove the temporary file of a write in progress
-/// (if any) and end the process with status 128 + signal (130, 143). For programs; a library
-/// user who handles signals itself should not call it.
+/// Throws glance::Error if output exists and is the same file (device and inode, through any
+/// symlink or hard link) as one of inputs; "-" is standard input, and the built-in names
+/// "default", "sphere", "torus" and "teapot" are not files.
+void check_not_an_input(const std::string& output, const std::vector<std::string>& inputs);
+
+/// Installs handlers for every fatal signal that can be caught (SIGINT, SIGTERM, SIGHUP,
+/// SIGQUIT, SIGPIPE, SIGALRM, SIGUSR1/2, SIGXCPU, SIGXFSZ, SIGABRT, ... and the real-time
+/// signals) that are still at their default action: each removes the temporary files of the
+/// writes in progress and ends the process by the same signal's default action (a shell sees
+/// 128 + signal: 130, 143). Signals ignored or handled by someone else are left alone. For
+/// programs; a library user who handles signals itself should not call it.
 void install_interrupt_cleanup();
 
 // Colour helpers shared by the loaders, writers and tone maps.

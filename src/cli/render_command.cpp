@@ -141,6 +141,7 @@ int do_render(const RenderArgs& a) {
     RenderJob job = parse_render_args(a);
     const ImageFormat format = format_from_path(a.output);
     if (!a.trace_only) check_writable(a.output);
+    if (!a.trace_only) check_not_an_input(a.output, {a.model, a.env});
     stages.emplace_back("setup", clock.lap());
     const Scene scene = load_scene(a.model);
     stages.emplace_back("load_model", clock.lap());
@@ -227,6 +228,7 @@ int do_compare(const RenderArgs& a, const std::string& extra) {
         validate(s);
     }
     check_writable(a.output);
+    check_not_an_input(a.output, {a.model, a.env});
     const Scene scene = load_scene(a.model);
     const Environment hdr = load_environment(a.env, EnvRange::Hdr, job.env_rotate, job.settings.limits);
     const Environment ldr = hdr.to_ldr();

@@ -4,6 +4,9 @@
 #include "glance/image.h"
 
 #include <string>
+#include <string_view>
+#include <sys/stat.h>
+#include <sys/types.h>
 #include <vector>
 
 namespace glance::detail {
@@ -11,24 +14,65 @@ namespace glance::detail {
 /// The whole file, or glance::Error("<path>: cannot open ...").
 std::vector<unsigned char> read_file(const std::string& path);
 
-/// Writes bytes to path through a temporary file in the same folder, renamed on success.
+/// Writes bytes to path through a temporary file in the same folder, renamed on success, by the
+/// policy described at the top of atomic_file.cpp.
 void write_file_atomic(const std::string& path, const std::vector<unsigned char>& bytes);
 
-/// SIGINT/SIGTERM: remove the registered temporary file, exit 128 + signal.
+/// Every fatal signal that can be caught (and is not ignored or handled already): remove the
+/// registered temporary files, then end by the signal's default action.
 void install_signal_handlers();
 
-/// A temporary file beside target; removed in the destructor unless commit() renamed it.
+/// "a regular file", "a directory", "a character device", "a FIFO (named pipe)", ...
+std::string_view describe_file_type(mode_t mode);
+
+/// The sticky-folder rule of rename(2) and unlink(2): in a folder with S_ISVTX, only the file's
+/// owner, the folder's owner or a process with CAP_FOWNER may replace the file.
+bool sticky_forbids(mode_t dir_mode, uid_t dir_uid, uid_t file_uid, uid_t uid, bool cap_fowner);
+
+/// ".<name>.tmp-XXXXXX" (six random characters), the name shortened (never inside a UTF-8
+/// sequence) so that the whole fits name_max bytes.
+std::string temp_name_for(const std::string& name, long name_max);
+
+/// The file a write to path replaces or creates, after every check that can be made before it
+/// is written (see atomic_file.cpp); throws glance::Error naming path and the reason.
+struct WriteTarget {
+    explicit WriteTarget(const std::string& path);
+    ~WriteTarget();
+    WriteTarget(const WriteTarget&) = delete;
+    WriteTarget& operator=(const WriteTarget&) = delete;
+
+    std::string given;  ///< the path as the caller gave it
+    std::string shown;  ///< for messages: the path, and where it leads if it is a symlink
+    std::string folder; ///< the folder of the file replaced or created (symlinks resolved)
+    std::string name;   ///< its name in that folder
+    int dirfd = -1;     ///< that folder, open
+    bool folder_syncable = true; ///< false when the folder could only be opened with O_PATH
+    long name_max = 255;
+    bool exists = false;
+    struct stat old {}; ///< the existing file, when exists
+};
+
+/// A temporary file beside the target, created by the policy; removed in the destructor unless
+/// commit() renamed it into place.
 class AtomicFile {
   public:
     explicit AtomicFile(const std::string& target);
     ~AtomicFile();
     AtomicFile(const AtomicFile&) = delete;
     AtomicFile& operator=(const AtomicFile&) = delete;
-    const std::string& temp_path() const { return temp_; }
-    void commit(); ///< rename over the target; throws glance::Error on failure
+    std::string temp_path() const;
+    /// All bytes, through the descriptor (short writes and EINTR handled); throws on failure.
+    void write(const unsigned char* data, std::size_t size);
+    /// fsync, close, rename over the target, fsync the folder; throws glance::Error on failure.
+    void commit();
+
   private:
-    std::string target_;
+    void discard(); ///< closes and removes the temporary file unless committed
+
+    WriteTarget target_;
     std::string temp_;
+    int fd_ = -1;
+    int slot_ = -1;
     bool committed_ = false;
 };
 

@@ -90,9 +90,9 @@ void write_text_atomic(const std::string& path, std::string_view text) {
 }
 
 void check_writable(const std::string& path) {
-    std::error_code ec;
-    if (std::filesystem::is_directory(path, ec)) throw Error(path + ": is a directory");
-    detail::AtomicFile probe(path); // creates and removes a temporary file beside the target
+    // Every check of the writer's policy, then a temporary file created and removed beside the
+    // target: what access(2) cannot know (quotas, a read-only or root-squashed mount) shows here.
+    detail::AtomicFile probe(path);
 }
 
 std::vector<unsigned char> encode_image(ImageFormat format, const Image& image, const WriteOptions& options) {

@@ -1,5 +1,6 @@
-// Interrupting a render: SIGINT or SIGTERM leaves neither a partial image nor a temporary file,
-// keeps an existing target as it was, and exits with 128 + signal.
+// Interrupting a render: SIGINT, SIGTERM, SIGHUP or SIGQUIT leaves neither a partial image nor a
+// temporary file, keeps an existing target as it was, and ends the program by the signal (a shell
+// sees 128 + signal). tests/image/test_writer.cpp covers every fatal signal during a write.
 #include "support.h"
 
 #include <gtest/gtest.h>
@@ -7,6 +8,7 @@
 #include <chrono>
 #include <csignal>
 #include <spawn.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <thread>
 
@@ -20,8 +22,23 @@ int interrupted_status(int sig, const test::ScratchDir& dir) {
     std::vector<char*> argv;
     for (std::string& a : args) argv.push_back(a.data());
     argv.push_back(nullptr);
+    // The child starts with these signals at their default action and unblocked, whatever this
+    // process inherited (nohup, a background job), and dumps no core for SIGQUIT.
+    const rlimit no_core{0, 0};
+    setrlimit(RLIMIT_CORE, &no_core);
+    posix_spawnattr_t attr;
+    posix_spawnattr_init(&attr);
+    sigset_t defaults, none;
+    sigemptyset(&defaults);
+    for (const int s : {SIGINT, SIGTERM, SIGHUP, SIGQUIT}) sigaddset(&defaults, s);
+    sigemptyset(&none);
+    posix_spawnattr_setsigdefault(&attr, &defaults);
+    posix_spawnattr_setsigmask(&attr, &none);
+    posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSIGDEF | POSIX_SPAWN_SETSIGMASK);
     pid_t pid = 0;
-    if (posix_spawn(&pid, GLANCE_EXE, nullptr, nullptr, argv.data(), environ) != 0) return -1;
+    const int spawned = posix_spawn(&pid, GLANCE_EXE, nullptr, &attr, argv.data(), environ);
+    posix_spawnattr_destroy(&attr);
+    if (spawned != 0) return -1;
     std::this_thread::sleep_for(std::chrono::milliseconds(1500)); // well into the render
     kill(pid, sig);
     int status = 0;
@@ -46,5 +63,19 @@ TEST(Interrupt, SigtermLeavesNoPartialOrTemporaryFile) {
     test::ScratchDir dir;
     test::write_bytes(dir / "out.png", "previous image");
     EXPECT_EQ(interrupted_status(SIGTERM, dir), 143);
+    expect_only_the_old_file(dir);
+}
+
+TEST(Interrupt, SighupLeavesNoPartialOrTemporaryFile) {
+    test::ScratchDir dir;
+    test::write_bytes(dir / "out.png", "previous image");
+    EXPECT_EQ(interrupted_status(SIGHUP, dir), 129);
+    expect_only_the_old_file(dir);
+}
+
+TEST(Interrupt, SigquitLeavesNoPartialOrTemporaryFile) {
+    test::ScratchDir dir;
+    test::write_bytes(dir / "out.png", "previous image");
+    EXPECT_EQ(interrupted_status(SIGQUIT, dir), 131);
     expect_only_the_old_file(dir);
 }
