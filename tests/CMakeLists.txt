@@ -40,3 +40,8 @@ add_test(NAME install.consumer_builds_against_installed_package
     "-DCONSUMER_FLAGS=$<$<BOOL:${GLANCE_SANITIZE}>:-fsanitize=address,undefined>"
     -P ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.cmake)
 set_tests_properties(install.consumer_builds_against_installed_package PROPERTIES TIMEOUT 300)
+
+# docs/RELIABILITY.md's results section is generated from these binaries; this fails when it is
+# stale or when the document cites a test that does not exist.
+add_test(NAME docs.reliability_results_are_current
+  COMMAND ${PROJECT_SOURCE_DIR}/tools/reliability-results.sh ${PROJECT_BINARY_DIR} --check)

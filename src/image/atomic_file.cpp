@@ -29,7 +29,6 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <linux/capability.h>
 #include <sys/random.h>
 #include <sys/stat.h>
@@ -244,23 +243,6 @@ WriteTarget::WriteTarget(const std::string& path) : given(path), shown(path) {
 
 WriteTarget::~WriteTarget() {
     if (dirfd >= 0) close(dirfd);
-}
-
-std::vector<unsigned char> read_file(const std::string& path) {
-    std::error_code ec;
-    if (std::filesystem::is_directory(path, ec)) throw Error(path + ": is a directory, not a file");
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw Error(path + ": cannot open (" + errno_text() + ")");
-    in.seekg(0, std::ios::end);
-    const std::streamoff size = in.tellg();
-    if (size < 0) throw Error(path + ": cannot read the file size");
-    constexpr std::streamoff max_size = std::streamoff(4) << 30; // 4 GiB: no sane input is larger
-    if (size > max_size) throw Error(path + ": file larger than 4 GiB, refused");
-    in.seekg(0, std::ios::beg);
-    std::vector<unsigned char> bytes(static_cast<std::size_t>(size));
-    if (size > 0 && !in.read(reinterpret_cast<char*>(bytes.data()), size))
-        throw Error(path + ": read failed");
-    return bytes;
 }
 
 AtomicFile::AtomicFile(const std::string& target) : target_(target) {

@@ -11,8 +11,6 @@
 
 namespace glance::detail {
 
-/// The whole file, or glance::Error("<path>: cannot open ...").
-std::vector<unsigned char> read_file(const std::string& path);
 
 /// Writes bytes to path through a temporary file in the same folder, renamed on success, by the
 /// policy described at the top of atomic_file.cpp.
