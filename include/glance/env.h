@@ -7,6 +7,7 @@
 // looking toward −Z sees the column u = 0.25. Lookups are bilinear, wrapping in u.
 #pragma once
 
+#include "glance/file_access.h"
 #include "glance/image.h"
 
 #include <glm/vec2.hpp>
@@ -88,6 +89,6 @@ Image make_default_environment(int width = 1024);
 
 /// "default" or a path to .hdr/.exr/.pfm/.png/.jpg. Throws glance::Error naming the file.
 Environment load_environment(const std::string& spec, EnvRange range = EnvRange::Hdr, float rotate_deg = 0.0f,
-                             const ImageLimits& limits = {});
+                             const ImageLimits& limits = {}, const ReadLimits& read = {});
 
 } // namespace glance

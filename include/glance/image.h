@@ -14,6 +14,8 @@
 // 0666 & ~umask. Replacing a file with several hard links leaves the other names on the old data.
 #pragma once
 
+#include "glance/file_access.h"
+
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -49,7 +51,7 @@ struct Image {
 
 /// Loads .hdr (Radiance RGBE), .exr, .png, .jpg/.jpeg and .pfm, detected by content, not name.
 /// Throws glance::Error naming the file on anything it cannot read completely.
-Image load_image(const std::string& path, const ImageLimits& limits = {});
+Image load_image(const std::string& path, const ImageLimits& limits = {}, const ReadLimits& read = {});
 
 /// The same from bytes already in memory; name is used in error messages.
 Image decode_image(const std::vector<unsigned char>& bytes, const std::string& name, const ImageLimits& limits = {});

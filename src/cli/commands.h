@@ -39,6 +39,7 @@ struct RenderArgs {
     std::optional<std::string> tonemap;
     std::string threads = "0";
     std::string max_side = "32768", max_pixels = "268435456";
+    std::string max_file_mib = "1024";
     bool quiet = false;
     bool timings = false;   ///< print per-stage wall times on stderr
     bool trace_only = false; ///< trace the rays only (the floor), write nothing
@@ -53,6 +54,7 @@ struct RenderJob {
     EnvRange range = EnvRange::Hdr;
     float env_rotate = 0.0f;
     std::optional<glm::vec3> camera_pos, look_at;
+    ReadLimits read; ///< for the model and the map, and every file they name
 };
 
 /// Adds the options shared by render and compare; compare sets its own blend and range.

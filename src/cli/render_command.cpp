@@ -55,6 +55,8 @@ void add_render_options(CLI::App& cmd, RenderArgs& a, bool blend_and_range) {
     cmd.add_option("--threads", a.threads, "Worker threads (0 = all cores)")->capture_default_str();
     cmd.add_option("--max-side", a.max_side, "Refuse images (inputs and output) wider or taller than this")->capture_default_str();
     cmd.add_option("--max-pixels", a.max_pixels, "Refuse images (inputs and output) with more pixels than this")->capture_default_str();
+    cmd.add_option("--max-file-mib", a.max_file_mib, "Refuse input files (the model, the map, a glTF's buffers) larger than this, MiB")
+        ->capture_default_str();
     cmd.add_flag("-q,--quiet", a.quiet, "No progress or warnings on stderr");
     if (blend_and_range) {
         cmd.add_flag("--timings", a.timings, "Print the wall time of each stage on stderr (JSON)");
@@ -87,6 +89,7 @@ RenderJob parse_render_args(const RenderArgs& a) {
     s.threads = parse_int(a.threads, "--threads", 0, 1024);
     s.limits.max_side = parse_int(a.max_side, "--max-side", 1, 1 << 20);
     s.limits.max_pixels = parse_int(a.max_pixels, "--max-pixels", 1, std::numeric_limits<int>::max());
+    job.read.max_file_bytes = std::uint64_t(parse_int(a.max_file_mib, "--max-file-mib", 1, 1 << 20)) << 20;
     s.camera.fov_deg = parse_number(a.fov, "--fov");
     s.camera.up = parse_vec3(a.up, "--up");
     job.range = parse_env_range(a.env_range);
@@ -143,9 +146,9 @@ int do_render(const RenderArgs& a) {
     if (!a.trace_only) check_writable(a.output);
     if (!a.trace_only) check_not_an_input(a.output, {a.model, a.env});
     stages.emplace_back("setup", clock.lap());
-    const Scene scene = load_scene(a.model);
+    const Scene scene = load_scene(a.model, job.read);
     stages.emplace_back("load_model", clock.lap());
-    const Environment env = load_environment(a.env, job.range, job.env_rotate, job.settings.limits);
+    const Environment env = load_environment(a.env, job.range, job.env_rotate, job.settings.limits, job.read);
     stages.emplace_back("load_env", clock.lap());
     report_loading(a, scene, env);
     place_camera(job, scene);
@@ -229,8 +232,8 @@ int do_compare(const RenderArgs& a, const std::string& extra) {
     }
     check_writable(a.output);
     check_not_an_input(a.output, {a.model, a.env});
-    const Scene scene = load_scene(a.model);
-    const Environment hdr = load_environment(a.env, EnvRange::Hdr, job.env_rotate, job.settings.limits);
+    const Scene scene = load_scene(a.model, job.read);
+    const Environment hdr = load_environment(a.env, EnvRange::Hdr, job.env_rotate, job.settings.limits, job.read);
     const Environment ldr = hdr.to_ldr();
     report_loading(a, scene, hdr);
     place_camera(job, scene);

@@ -140,9 +140,10 @@ Environment Environment::to_ldr() const {
     return out;
 }
 
-Environment load_environment(const std::string& spec, EnvRange range, float rotate_deg, const ImageLimits& limits) {
+Environment load_environment(const std::string& spec, EnvRange range, float rotate_deg, const ImageLimits& limits,
+                             const ReadLimits& read) {
     Environment env = spec == "default" ? Environment(make_default_environment(), rotate_deg, "default")
-                                        : Environment(load_image(spec, limits), rotate_deg, spec);
+                                        : Environment(load_image(spec, limits, read), rotate_deg, spec);
     return range == EnvRange::Ldr ? env.to_ldr() : env;
 }
 

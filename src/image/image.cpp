@@ -60,8 +60,8 @@ std::vector<unsigned char> encode_png(const Image& image, const WriteOptions& op
 
 } // namespace
 
-Image load_image(const std::string& path, const ImageLimits& limits) {
-    return decode_image(read_user_file(path), path, limits);
+Image load_image(const std::string& path, const ImageLimits& limits, const ReadLimits& read) {
+    return decode_image(read_user_file(path, read), path, limits);
 }
 
 Image decode_image(const std::vector<unsigned char>& bytes, const std::string& path, const ImageLimits& limits) {

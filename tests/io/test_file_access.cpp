@@ -237,3 +237,13 @@ TEST(ReadUserFileCli, AFourGigabyteSparseModelIsRefusedFromItsSize) {
     EXPECT_NE(r.err.find("big.obj: is 4294967296 bytes, more than the input limit of 1024 MiB"), std::string::npos) << r.err;
     EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(20));
 }
+
+TEST(ReadUserFileCli, TheInputLimitIsAnOption) {
+    test::ScratchDir dir;
+    test::write_bytes(dir / "m.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n" + std::string(3 << 20, '#'));
+    const test::RunResult r = test::run_glance("render m.obj --size 8x8 -q -o out.png --max-file-mib 2", dir.path.string());
+    EXPECT_EQ(r.status, 1);
+    EXPECT_NE(r.err.find("m.obj: is 3145760 bytes, more than the input limit of 2 MiB"), std::string::npos) << r.err;
+    EXPECT_EQ(test::run_glance("render m.obj --size 8x8 -q -o out.png --max-file-mib 4", dir.path.string()).status, 0);
+    EXPECT_EQ(test::run_glance("render m.obj --max-file-mib 0", dir.path.string()).status, 1);
+}
