@@ -276,7 +276,10 @@ int do_compare(const RenderArgs& a, const std::string& extra) {
 
 // ---- info -----------------------------------------------------------------------------------
 
-std::string json_string(std::string_view s) {
+std::string json_string(std::string_view raw) {
+    // Through printable() first, so a name with escape sequences, C1 controls or bytes that are
+    // not UTF-8 is valid JSON and harmless on a terminal.
+    const std::string s = printable(raw);
     std::string out = "\"";
     for (const unsigned char ch : s) {
         if (ch == '"' || ch == '\\') {

@@ -4,6 +4,8 @@
 #include <glance/error.h>
 #include <glance/file_access.h>
 
+#include <nlohmann/json.hpp>
+
 #include "../../src/io/checked.h"
 
 #include <gtest/gtest.h>
@@ -246,4 +248,15 @@ TEST(ReadUserFileCli, TheInputLimitIsAnOption) {
     EXPECT_NE(r.err.find("m.obj: is 3145760 bytes, more than the input limit of 2 MiB"), std::string::npos) << r.err;
     EXPECT_EQ(test::run_glance("render m.obj --size 8x8 -q -o out.png --max-file-mib 4", dir.path.string()).status, 0);
     EXPECT_EQ(test::run_glance("render m.obj --max-file-mib 0", dir.path.string()).status, 1);
+}
+
+TEST(PrintableCli, InfoJsonOfAnEvilFileNameIsValidJsonAndHarmless) {
+    test::ScratchDir dir;
+    const std::string evil = "e\x1b[31m\xc2\x9b\xff.obj";
+    test::write_bytes(dir / evil, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+    const test::RunResult r = test::run_glance("info --json '" + dir / evil + "'");
+    ASSERT_EQ(r.status, 0) << r.err;
+    for (const char c : r.out) EXPECT_TRUE(static_cast<unsigned char>(c) >= 0x20 || c == '\n') << int(c);
+    const nlohmann::json j = nlohmann::json::parse(r.out); // throws, failing the test, if not JSON
+    EXPECT_NE(j["file"].get<std::string>().find("\\e[31m\\u{009b}\\xff.obj"), std::string::npos) << j["file"];
 }
