@@ -9,5 +9,5 @@ work=${4:-$(mktemp -d)}
 here=$(cd "$(dirname "$0")" && pwd)
 mkdir -p "$work/$name" "$work/artifacts"
 exec "$build/fuzz/fuzz_$name" "$work/$name" "$here/corpus/$name" \
-  -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
+  -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -malloc_limit_mb=1024 -max_len=65536 \
   -artifact_prefix="$work/artifacts/$name-" -print_final_stats=1

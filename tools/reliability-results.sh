@@ -60,7 +60,7 @@ print) section ;;
   # Parameterised cases may be cited as Prefix/Suite.param, without the test's own name.
   known=$( (echo "$tests" | awk '{ print $2 }'; echo "$tests" | awk '{ print $2 }' | sed -E 's#^([^.]*)\.[^/]*/(.*)$#\1.\2#') | sort -u)
   missing=0
-  for cited in $(grep -oE '`[A-Za-z]+(/[A-Za-z]+)?\.[A-Za-z_0-9]+`' "$doc" | tr -d '`' | sort -u); do
+  for cited in $(grep -oE '`[A-Z][A-Za-z0-9]*(/[A-Z][A-Za-z0-9]*)?\.[A-Za-z_0-9]+`' "$doc" | tr -d '`' | sort -u); do
     if ! grep -qxF "$cited" <<<"$known"; then
       echo "docs/RELIABILITY.md cites $cited, which no test binary has" >&2
       missing=1

@@ -64,9 +64,50 @@ class MemoryOStream : public Imf::OStream {
     std::uint64_t pos_ = 0;
 };
 
+// OpenEXR allocates an attribute's declared size before it reads the value (OpaqueAttribute,
+// for a type it does not know), so a 28-byte file could reserve 2 GiB (fuzz_image; the inputs
+// are in fuzz/findings/). The headers are walked first and every attribute must fit in the bytes
+// that remain. Layout ("The OpenEXR File Layout", Header): after the magic number and the
+// version word, attributes of name\0 type\0 int32 size and value; an empty name ends a header;
+// a multi-part file (version bit 12) has several, ended by an empty header.
+void check_attribute_sizes(const std::vector<unsigned char>& b, const std::string& path) {
+    const auto corrupt = [&](const std::string& why) { return Error(path + ": cannot read EXR: corrupt header: " + why); };
+    if (b.size() < 8) throw corrupt("truncated");
+    std::uint32_t version = 0;
+    std::memcpy(&version, b.data() + 4, 4);
+    const bool multipart = (version & 0x1000u) != 0;
+    const std::size_t max_name = (version & 0x400u) ? 255 : 31;
+    std::size_t pos = 8;
+    const auto text = [&]() {
+        const std::size_t limit = std::min(b.size(), pos + max_name + 1);
+        const auto* begin = b.data() + pos;
+        const auto* nul = static_cast<const unsigned char*>(std::memchr(begin, 0, limit - pos));
+        if (!nul) throw corrupt("a name that does not end within " + std::to_string(max_name) + " bytes");
+        const std::string out(reinterpret_cast<const char*>(begin), std::size_t(nul - begin));
+        pos += out.size() + 1;
+        return out;
+    };
+    for (;;) {
+        bool any = false;
+        for (std::string name = text(); !name.empty(); name = text()) {
+            any = true;
+            text(); // the type
+            if (b.size() - pos < 4) throw corrupt("truncated in attribute '" + name + "'");
+            std::int32_t size = 0;
+            std::memcpy(&size, b.data() + pos, 4);
+            pos += 4;
+            if (size < 0 || std::uint64_t(size) > b.size() - pos)
+                throw corrupt("attribute '" + name + "' declares " + std::to_string(size) + " bytes, more than the file holds");
+            pos += std::size_t(size);
+        }
+        if (!multipart || !any) return;
+    }
+}
+
 } // namespace
 
 Image decode_exr(const std::string& path, const std::vector<unsigned char>& bytes, const ImageLimits& limits) {
+    check_attribute_sizes(bytes, path);
     try {
         MemoryStream stream(bytes, path);
         Imf::InputFile file(stream);

@@ -63,8 +63,11 @@ long long remove_degenerate_triangles(Mesh& mesh) {
         bool ok = a < nv && b < nv && c < nv;
         if (ok) {
             const glm::vec3 pa = mesh.positions[a], pb = mesh.positions[b], pc = mesh.positions[c];
-            const glm::vec3 n = glm::cross(pb - pa, pc - pa);
-            ok = finite(pa) && finite(pb) && finite(pc) && glm::dot(n, n) > 0.0f && std::isfinite(glm::dot(n, n));
+            // In double: the squared area of a valid triangle with edges past ~4e9 overflows a
+            // float and one with edges below ~3e-12 underflows it (found by fuzz_render_options).
+            const glm::dvec3 n = glm::cross(glm::dvec3(pb) - glm::dvec3(pa), glm::dvec3(pc) - glm::dvec3(pa));
+            const double n2 = glm::dot(n, n);
+            ok = finite(pa) && finite(pb) && finite(pc) && n2 > 0.0 && std::isfinite(n2);
         }
         if (!ok) {
             ++removed;
@@ -97,9 +100,9 @@ void compute_smooth_normals(Mesh& mesh, LoadReport& report) {
     }
     mesh.normals.resize(nv);
     for (std::size_t i = 0; i < nv; ++i) {
-        const glm::vec3 n = acc[weld[i]];
-        const float len = glm::length(n);
-        mesh.normals[i] = len > 0.0f && std::isfinite(len) ? n / len : glm::vec3(0.0f, 1.0f, 0.0f);
+        const glm::dvec3 n = acc[weld[i]];
+        const double len = glm::length(n); // in double, for the same reason as above
+        mesh.normals[i] = len > 0.0 && std::isfinite(len) ? glm::vec3(n / len) : glm::vec3(0.0f, 1.0f, 0.0f);
     }
 }
 

@@ -132,3 +132,14 @@ TEST(AllocationFollowsEvidence, PngThatCannotHoldItsPixelsIsRefused) {
     EXPECT_NE(p.err.find("truncated PNG: 16384x16384 pixels need at least"), std::string::npos) << p.err;
     EXPECT_LT(p.max_rss_mib, 300) << "MiB at peak";
 }
+
+TEST(AllocationFollowsEvidence, ExrAttributesLargerThanTheFileAreRefusedBeforeOpenExrAllocates) {
+    // fuzz_image (fuzz/findings/): OpenEXR reserved an unknown attribute's declared size, up to
+    // 2 GiB for a 28-byte file, before finding the data missing.
+    for (const auto& [file, declared] : {std::pair{"exr-attribute-2gib.exr", "2147483647"},
+                                         std::pair{"exr-opaque-attribute-alloc.exr", "1634231040"}}) {
+        const Peak p = info_peak(std::string(GLANCE_TEST_DIR) + "/image/regression/" + file);
+        EXPECT_EQ(p.status, 1);
+        EXPECT_NE(p.err.find(std::string("declares ") + declared + " bytes, more than the file holds"), std::string::npos) << p.err;
+    }
+}

@@ -257,3 +257,22 @@ TEST(GltfBinary, BrokenGlbHeadersAreErrors) {
     v3[4] = 3;
     EXPECT_NE(test::error_of([&] { glance::parse_gltf(v3, "m.glb", true, &refs); }).find("version 3"), std::string::npos);
 }
+
+TEST(MeshNumbers, HugeAndTinyValidTrianglesAreKeptWithTheirNormals) {
+    // fuzz_render_options: the squared area in float overflowed for legs of 1e10 and underflowed
+    // for legs of 1e-12, so valid triangles were dropped as degenerate.
+    for (const float leg : {1e10f, 1e15f, 1e-12f, 1e-15f}) {
+        glance::Mesh m;
+        m.positions = {{0, 0, 0}, {leg, 0, 0}, {0, leg, 0}};
+        m.indices = {0, 1, 2};
+        glance::LoadReport report;
+        glance::compute_smooth_normals(m, report);
+        EXPECT_EQ(report.degenerate_triangles, 0) << leg;
+        ASSERT_EQ(m.triangle_count(), 1u) << leg;
+        for (const glm::vec3 n : m.normals) EXPECT_NEAR(n.z, 1.0f, 1e-6f) << leg;
+    }
+    glance::Mesh flat;
+    flat.positions = {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}};
+    flat.indices = {0, 1, 2};
+    EXPECT_EQ(glance::remove_degenerate_triangles(flat), 1); // a truly flat one still goes
+}
