@@ -46,36 +46,17 @@ int interrupted_status(int sig, const test::ScratchDir& dir) {
     return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
 }
 
-void expect_only_the_old_file(const test::ScratchDir& dir) {
+// A render killed by sig ends with the shell's 128 + sig and leaves only the old target.
+void expect_signal_leaves_the_old_file(int sig) {
+    test::ScratchDir dir;
+    test::write_bytes(dir / "out.png", "previous image");
+    EXPECT_EQ(interrupted_status(sig, dir), 128 + sig);
     EXPECT_EQ(test::read_bytes(dir / "out.png"), "previous image");
     EXPECT_EQ(dir.file_count(), 1u) << "no temporary file remains";
 }
 } // namespace
 
-TEST(Interrupt, SigintLeavesNoPartialOrTemporaryFile) {
-    test::ScratchDir dir;
-    test::write_bytes(dir / "out.png", "previous image");
-    EXPECT_EQ(interrupted_status(SIGINT, dir), 130);
-    expect_only_the_old_file(dir);
-}
-
-TEST(Interrupt, SigtermLeavesNoPartialOrTemporaryFile) {
-    test::ScratchDir dir;
-    test::write_bytes(dir / "out.png", "previous image");
-    EXPECT_EQ(interrupted_status(SIGTERM, dir), 143);
-    expect_only_the_old_file(dir);
-}
-
-TEST(Interrupt, SighupLeavesNoPartialOrTemporaryFile) {
-    test::ScratchDir dir;
-    test::write_bytes(dir / "out.png", "previous image");
-    EXPECT_EQ(interrupted_status(SIGHUP, dir), 129);
-    expect_only_the_old_file(dir);
-}
-
-TEST(Interrupt, SigquitLeavesNoPartialOrTemporaryFile) {
-    test::ScratchDir dir;
-    test::write_bytes(dir / "out.png", "previous image");
-    EXPECT_EQ(interrupted_status(SIGQUIT, dir), 131);
-    expect_only_the_old_file(dir);
-}
+TEST(Interrupt, SigintLeavesNoPartialOrTemporaryFile) { expect_signal_leaves_the_old_file(SIGINT); }   // 130
+TEST(Interrupt, SigtermLeavesNoPartialOrTemporaryFile) { expect_signal_leaves_the_old_file(SIGTERM); } // 143
+TEST(Interrupt, SighupLeavesNoPartialOrTemporaryFile) { expect_signal_leaves_the_old_file(SIGHUP); }   // 129
+TEST(Interrupt, SigquitLeavesNoPartialOrTemporaryFile) { expect_signal_leaves_the_old_file(SIGQUIT); } // 131
