@@ -87,7 +87,9 @@ glm::vec3 EnvLight::colour() const {
 float EnvLight::intensity() const { return luminance(irradiance.x, irradiance.y, irradiance.z); }
 
 Environment::Environment(Image map, float rotate_deg, std::string name)
-    : map_(std::move(map)), rotate_rad_(rotate_deg * kPi / 180.0f), name_(std::move(name)) {
+    // fmod first (exact): a finite but huge angle times π would overflow a float to inf, whose
+    // cosine is NaN, and a NaN light direction reached Embree (fuzz_render_options).
+    : map_(std::move(map)), rotate_rad_(std::fmod(rotate_deg, 360.0f) * kPi / 180.0f), name_(std::move(name)) {
     if (map_.empty()) throw Error(name_ + ": empty environment map");
     if (!std::isfinite(rotate_deg)) throw Error("--env-rotate: must be a finite number of degrees");
     if (map_.channels != 3) { // drop alpha: an environment is radiance only

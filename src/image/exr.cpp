@@ -64,13 +64,24 @@ class MemoryOStream : public Imf::OStream {
     std::uint64_t pos_ = 0;
 };
 
-// OpenEXR allocates an attribute's declared size before it reads the value (OpaqueAttribute,
-// for a type it does not know), so a 28-byte file could reserve 2 GiB (fuzz_image; the inputs
-// are in fuzz/findings/). The headers are walked first and every attribute must fit in the bytes
-// that remain. Layout ("The OpenEXR File Layout", Header): after the magic number and the
-// version word, attributes of name\0 type\0 int32 size and value; an empty name ends a header;
-// a multi-part file (version bit 12) has several, ended by an empty header.
-void check_attribute_sizes(const std::vector<unsigned char>& b, const std::string& path) {
+// OpenEXR allocates from its header before it reads any pixel: an attribute's declared size
+// (OpaqueAttribute, for a type it does not know: 2 GiB for a 28-byte file), the chunk offset
+// table (one 8-byte entry per chunk of the data window) and a line buffer per chunk (every
+// channel of the file). Both were found by fuzz_image; the inputs are in tests/image/regression/.
+// So the headers are walked first: every attribute must fit in the bytes that remain, the data
+// window must pass the image limits, the offset table must fit in the file, and one chunk must
+// stay under kMaxChunkBytes. Layout ("The OpenEXR File Layout", Header): after the magic number
+// and the version word, attributes of name\0 type\0 int32 size and value; an empty name ends a
+// header; a multi-part file (version bit 12) has several, ended by an empty header.
+constexpr std::uint64_t kMaxChunkBytes = std::uint64_t(1) << 29;
+
+// Scanlines per chunk for each compression (OpenEXR's Compression enum, in order).
+int lines_per_chunk(unsigned compression) {
+    constexpr int lines[] = {1, 1, 1, 16, 32, 16, 32, 32, 32, 256}; // NONE RLE ZIPS ZIP PIZ PXR24 B44 B44A DWAA DWAB
+    return compression < std::size(lines) ? lines[compression] : 1;
+}
+
+void check_header(const std::vector<unsigned char>& b, const std::string& path, const ImageLimits& limits) {
     const auto corrupt = [&](const std::string& why) { return Error(path + ": cannot read EXR: corrupt header: " + why); };
     if (b.size() < 8) throw corrupt("truncated");
     std::uint32_t version = 0;
@@ -87,18 +98,55 @@ void check_attribute_sizes(const std::vector<unsigned char>& b, const std::strin
         pos += out.size() + 1;
         return out;
     };
+    const auto i32 = [&](std::size_t at) {
+        std::int32_t v = 0;
+        std::memcpy(&v, b.data() + at, 4);
+        return v;
+    };
     for (;;) {
         bool any = false;
+        std::int64_t w = 0, h = 0, tile_w = 0, tile_h = 0, bytes_per_pixel = 0;
+        unsigned compression = 0;
         for (std::string name = text(); !name.empty(); name = text()) {
             any = true;
-            text(); // the type
+            const std::string type = text();
             if (b.size() - pos < 4) throw corrupt("truncated in attribute '" + name + "'");
-            std::int32_t size = 0;
-            std::memcpy(&size, b.data() + pos, 4);
+            const std::int32_t size = i32(pos);
             pos += 4;
             if (size < 0 || std::uint64_t(size) > b.size() - pos)
                 throw corrupt("attribute '" + name + "' declares " + std::to_string(size) + " bytes, more than the file holds");
+            if (name == "dataWindow" && type == "box2i" && size == 16) {
+                w = std::int64_t(i32(pos + 8)) - i32(pos) + 1;
+                h = std::int64_t(i32(pos + 12)) - i32(pos + 4) + 1;
+            } else if (name == "compression" && size == 1) {
+                compression = b[pos];
+            } else if (name == "tiles" && type == "tiledesc" && size == 9) {
+                tile_w = std::uint32_t(i32(pos));
+                tile_h = std::uint32_t(i32(pos + 4));
+            } else if (name == "channels" && type == "chlist") {
+                // name\0, int32 pixel type (0 uint, 1 half, 2 float), 12 more bytes; "" ends.
+                for (std::size_t c = pos, end = pos + std::size_t(size); c < end && b[c] != 0;) {
+                    const auto* nul = static_cast<const unsigned char*>(std::memchr(b.data() + c, 0, end - c));
+                    if (!nul || std::size_t(nul - b.data()) + 17 > end) break;
+                    const std::size_t at = std::size_t(nul - b.data()) + 1;
+                    bytes_per_pixel += i32(at) == 1 ? 2 : 4;
+                    c = at + 16;
+                }
+            }
             pos += std::size_t(size);
+        }
+        if (any && w > 0 && h > 0) {
+            check_image_size(path, w, h, limits);
+            const bool tiled = tile_w > 0 && tile_h > 0;
+            const std::int64_t chunks = tiled ? ((w + tile_w - 1) / tile_w) * ((h + tile_h - 1) / tile_h)
+                                              : (h + lines_per_chunk(compression) - 1) / lines_per_chunk(compression);
+            if (std::uint64_t(chunks) * 8 > b.size())
+                throw corrupt("its " + std::to_string(chunks) + " chunks need an offset table larger than the file");
+            const std::uint64_t chunk = std::uint64_t(bytes_per_pixel) *
+                                        (tiled ? std::uint64_t(std::min(tile_w, w)) * std::uint64_t(std::min(tile_h, h))
+                                               : std::uint64_t(w) * std::uint64_t(std::min<std::int64_t>(lines_per_chunk(compression), h)));
+            if (chunk > kMaxChunkBytes)
+                throw corrupt("one chunk of " + std::to_string(chunk) + " bytes (at most " + std::to_string(kMaxChunkBytes) + ")");
         }
         if (!multipart || !any) return;
     }
@@ -107,7 +155,7 @@ void check_attribute_sizes(const std::vector<unsigned char>& b, const std::strin
 } // namespace
 
 Image decode_exr(const std::string& path, const std::vector<unsigned char>& bytes, const ImageLimits& limits) {
-    check_attribute_sizes(bytes, path);
+    check_header(bytes, path, limits);
     try {
         MemoryStream stream(bytes, path);
         Imf::InputFile file(stream);

@@ -393,7 +393,7 @@ Image render(const SceneAccel& accel, const Environment& env, const RenderSettin
                 nrm = len > 0.0f ? nrm / len : -dir;
                 if (glm::dot(nrm, dir) > 0.0f) nrm = -nrm;
                 normal[i] = nrm;
-                if (!s.shadows || glm::dot(nrm, light_dir) <= 0.0f) continue;
+                if (!s.shadows || !(glm::dot(nrm, light_dir) > 0.0f)) continue; // NaN-safe
                 const glm::vec3 o = p + eps * nrm;
                 if (!traceable(o)) continue; // a hit on geometry past the tracer's range: left lit
                 RTCRay& r = shadow[n_shadow];

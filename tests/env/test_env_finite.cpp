@@ -77,3 +77,24 @@ TEST(EnvFinite, EveryTexelAtFloatMaxStaysFinite) {
     const glance::Image out = glance::render(scene, env, s);
     for (const float v : out.pixels) ASSERT_TRUE(std::isfinite(v));
 }
+
+TEST(EnvFinite, AHugeRotationKeepsTheLightFiniteAndShadowsTraceable) {
+    // fuzz_render_options: --env-rotate 2e38 made the angle in radians overflow to inf, the light
+    // direction NaN, and a shadow ray with it abort in Embree's ray.valid() assertion.
+    const glance::Image img = sky_with(32, 16, 1.0f);
+    for (const float deg : {2e38f, -3e38f, 1e30f, 7200.0f + 30.0f}) {
+        const glance::Environment env(img, deg);
+        const glm::vec3 d = env.light().direction;
+        ASSERT_TRUE(finite(d)) << deg;
+        EXPECT_NEAR(glm::length(d), 1.0f, 1e-5f) << deg;
+        glance::RenderSettings s;
+        s.width = s.height = 8;
+        s.spp = 1;
+        s.shadows = true;
+        const glance::Scene scene = glance::load_scene("sphere");
+        s.camera = glance::frame_bounds(scene.bounds(), 40.0f, 1.0f);
+        for (const float v : glance::render(scene, env, s).pixels) ASSERT_TRUE(std::isfinite(v)) << deg;
+    }
+    // A whole number of turns is no turn at all, to the bit.
+    EXPECT_EQ(glance::Environment(img, 720.0f + 30.0f).light().direction, glance::Environment(img, 30.0f).light().direction);
+}
