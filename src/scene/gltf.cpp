@@ -188,7 +188,6 @@ std::string_view json_text(const std::vector<unsigned char>& bytes, bool binary,
 struct Fetch {
     const ReferencedFiles* refs = nullptr;
     const Declared* declared = nullptr;
-    std::map<std::string, std::vector<unsigned char>> done; ///< a URI read once is not read again
     std::optional<Error> error;
 };
 
@@ -200,13 +199,9 @@ std::string fetch_expand(const std::string& uri, void*) { return uri; }
 bool fetch_read(std::vector<unsigned char>* out, std::string* err, const std::string& uri, void* user) {
     auto* f = static_cast<Fetch*>(user);
     try {
-        auto it = f->done.find(uri);
-        if (it == f->done.end()) {
-            if (!f->refs) throw Error("no file access");
-            const std::uint64_t length = f->declared->external_buffers.at(uri);
-            it = f->done.emplace(uri, f->refs->read(uri, length, "buffer")).first;
-        }
-        *out = it->second;
+        if (!f->refs) throw Error("no file access");
+        // Moved straight into tinygltf's buffer: no second copy of the bytes is kept.
+        *out = f->refs->read(uri, f->declared->external_buffers.at(uri), "buffer");
         return true;
     } catch (const Error& e) {
         if (!f->error) f->error = e;
