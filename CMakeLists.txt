@@ -141,7 +141,7 @@ target_link_libraries(glance_program PRIVATE glance_cli)
 pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
 set(GLANCE_GL_SHADERS version_330.glsl fresnel.glsl envmap.glsl shading.glsl render.glsl render_mesh.vert
     render_mesh.frag render_sphere.frag render_background.frag render_fullscreen.vert render_accumulate.frag
-    shadow_depth.frag shadow_sphere.frag)
+    shadow_depth.frag shadow_sphere.frag tonemap.glsl present.frag)
 list(TRANSFORM GLANCE_GL_SHADERS PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/shaders/ OUTPUT_VARIABLE GLANCE_GL_SHADER_PATHS)
 add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/gl/embedded_shaders.cpp
   COMMAND ${CMAKE_COMMAND} -DSHADER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/shaders
@@ -149,20 +149,31 @@ add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/gl/embedded_shaders.cpp
     -P ${CMAKE_CURRENT_SOURCE_DIR}/src/gl/embed_shaders.cmake
   DEPENDS ${GLANCE_GL_SHADER_PATHS} ${CMAKE_CURRENT_SOURCE_DIR}/src/gl/embed_shaders.cmake
   COMMENT "Embedding shaders/ in glance_gl" VERBATIM)
-add_library(glance_gl SHARED src/gl/render_gl.cpp ${CMAKE_CURRENT_BINARY_DIR}/gl/embedded_shaders.cpp)
-add_library(glance::glance_gl ALIAS glance_gl)
+# Compiled once, as libglance's objects are: libglance_gl.so, and glance_gl_internal, a static
+# copy for the tests that reach its internals (src/gl/context.h).
+add_library(glance_gl_objects OBJECT src/gl/context.cpp src/gl/objects.cpp src/gl/renderer.cpp src/gl/render_gl.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/gl/embedded_shaders.cpp)
 set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/gl/embedded_shaders.cpp PROPERTIES
   COMPILE_OPTIONS -Wno-overlength-strings) # the shader files, one literal each
-set_target_properties(glance_gl PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
+set_target_properties(glance_gl_objects PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+target_include_directories(glance_gl_objects PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include
+  ${CMAKE_CURRENT_SOURCE_DIR}/src) # "gl/shaders.h"
+target_compile_definitions(glance_gl_objects PRIVATE GLM_FORCE_XYZW_ONLY)
+target_compile_options(glance_gl_objects PRIVATE ${GLANCE_WARNINGS})
+target_link_libraries(glance_gl_objects PRIVATE glm::glm PkgConfig::EPOXY)
+add_library(glance_gl SHARED $<TARGET_OBJECTS:glance_gl_objects>)
+add_library(glance::glance_gl ALIAS glance_gl)
+set_target_properties(glance_gl PROPERTIES
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}
   INSTALL_RPATH "$ORIGIN")
 target_include_directories(glance_gl PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_include_directories(glance_gl PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src) # "gl/shaders.h"
-target_compile_options(glance_gl PRIVATE ${GLANCE_WARNINGS})
 target_link_libraries(glance_gl PUBLIC glance PRIVATE PkgConfig::EPOXY)
 target_link_options(glance_gl PRIVATE "LINKER:--version-script=${CMAKE_CURRENT_SOURCE_DIR}/cmake/libglance.map")
+add_library(glance_gl_internal STATIC $<TARGET_OBJECTS:glance_gl_objects>)
+target_include_directories(glance_gl_internal PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(glance_gl_internal PUBLIC glance_internal PkgConfig::EPOXY)
 target_link_libraries(glance_cli PUBLIC glance_gl) # glance render --backend gl
 install(TARGETS glance_gl EXPORT glanceTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

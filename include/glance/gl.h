@@ -1,7 +1,8 @@
 // glance/gl.h — the OpenGL backend (libglance_gl): the render of glance/render.h with OpenGL 3.3
-// core, headless through EGL (Mesa's surfaceless platform, else an EGL device; no display, no X),
-// the shaders of shaders/ built into the library. docs/GL.md has its design and how close it
-// comes to the CPU's render.
+// core, the shaders of shaders/ built into the library. render_gl() is headless through EGL
+// (Mesa's surfaceless platform, else an EGL device; no display, no X); GlRenderer draws in a
+// context the program already has (a window's: `glance view`). docs/GL.md has the design and
+// how close it comes to the CPU's render.
 #pragma once
 
 #include "glance/env.h"
@@ -9,6 +10,9 @@
 #include "glance/image.h"
 #include "glance/render.h"
 #include "glance/scene.h"
+
+#include <memory>
+#include <string>
 
 namespace glance {
 
@@ -20,5 +24,46 @@ namespace glance {
 /// a film or map past the implementation's limits. Runtime::threads and trace_only are not
 /// used; progress is reported per sample pass, and cancel is checked between passes.
 GLANCE_API Image render_gl(const Scene& scene, const Environment& env, const ValidSettings& settings);
+
+/// The same backend in an OpenGL 3.3 core context the caller owns, current on the calling thread
+/// for every call and for the destructor: the scene and the map are uploaded once, then sample
+/// passes are added up (progressively, one per frame in a viewer) and read back as render_gl()
+/// returns them, or drawn into the bound framebuffer as a PNG would show them. render_gl() is
+/// this class in a headless context. The renderer keeps its own copies of what it uploads; it
+/// changes GL state (programs, bindings, viewport, blending, depth) and leaves framebuffer 0 bound.
+class GLANCE_API GlRenderer {
+  public:
+    GlRenderer(const Scene& scene, const Environment& env);
+    ~GlRenderer();
+    GlRenderer(const GlRenderer&) = delete;
+    GlRenderer& operator=(const GlRenderer&) = delete;
+
+    /// Replaces the scene (uploads its meshes); the next pass must be pass 0.
+    void set_scene(const Scene& scene);
+    /// Replaces the environment: its light, ambient SH and rotation, and (upload_map) its map.
+    /// upload_map = false keeps the texture of the map last uploaded: for env.rotated() or
+    /// another Environment holding the same image.
+    void set_environment(const Environment& env, bool upload_map = true);
+
+    /// Renders sample pass k in [0, settings.film.spp) at the film's size and adds it to the
+    /// sum; k = 0 starts a new sum (and a new shadow map, when the light or scene changed).
+    /// Throws glance::Error for a film past this OpenGL's limits. Does not wait for the GPU.
+    void render_pass(const ValidSettings& settings, int k);
+    /// How many passes the sum holds.
+    int passes() const;
+    /// The sum resolved as render() resolves samples: RGB, or RGBA with a transparent background.
+    Image resolve() const;
+    /// Draws the resolved sum into the viewport (x, y, w, h) of the bound draw framebuffer as
+    /// write_image() encodes a PNG (exposure, tone map, sRGB), scaled to fill it; a transparent
+    /// background shows as a checkerboard.
+    void present(const WriteOptions& options, int x, int y, int w, int h) const;
+    /// "<GL_RENDERER>, OpenGL <GL_VERSION>" of the current context.
+    std::string renderer_name() const;
+
+    struct Impl;
+
+  private:
+    std::unique_ptr<Impl> impl_;
+};
 
 } // namespace glance

@@ -15,8 +15,7 @@ add_test(NAME gl.shaders_pass_glslang_validator
 #    Mesa's llvmpipe where there is no GPU) against the C++ they mirror. Without a context a test
 #    skips, or fails where the environment variable CI is set.
 pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
-glance_test(test_gl gl_harness.cpp test_glsl_fresnel.cpp test_glsl_shading.cpp)
-target_link_libraries(test_gl PRIVATE PkgConfig::EPOXY)
+glance_test(test_gl LINK glance_gl_internal gl_harness.cpp test_glsl_fresnel.cpp test_glsl_shading.cpp)
 target_compile_definitions(test_gl PRIVATE GLANCE_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders")
 
 # c. The OpenGL backend (glance_gl, docs/GL.md) against the CPU's render, and through the CLI.

@@ -8,103 +8,15 @@
 
 namespace gltest {
 
-namespace {
-
-bool has_client_extension(const char* name) { return epoxy_has_egl_extension(EGL_NO_DISPLAY, name); }
-
-std::string egl_error(const char* what) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%s failed (EGL error 0x%04x)", what, unsigned(eglGetError()));
-    return buf;
-}
-
-} // namespace
-
-// eglGetPlatformDisplayEXT (EGL_EXT_platform_base) rather than EGL 1.5's eglGetPlatformDisplay:
-// the same call, but libepoxy can only tell an EGL version from a display, and aborts the
-// process when asked for a 1.5 entry point before there is one.
 Context::Context() {
-    if (!epoxy_has_egl()) {
-        why_ = "libEGL.so.1 cannot be loaded";
-        return;
+    try {
+        context_ = std::make_unique<glance::gl_detail::HeadlessContext>();
+    } catch (const std::exception& e) {
+        why_ = e.what();
     }
-    if (!has_client_extension("EGL_EXT_platform_base")) {
-        why_ = "EGL has no EGL_EXT_platform_base";
-        return;
-    }
-    if (has_client_extension("EGL_MESA_platform_surfaceless")) {
-        EGLDisplay d = eglGetPlatformDisplayEXT(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
-        if (try_display(d, "surfaceless")) return;
-    } else {
-        why_ += "surfaceless: no EGL_MESA_platform_surfaceless; ";
-    }
-    if (has_client_extension("EGL_EXT_platform_device") && has_client_extension("EGL_EXT_device_enumeration")) {
-        EGLDeviceEXT devices[16];
-        EGLint n = 0;
-        if (!eglQueryDevicesEXT(16, devices, &n)) n = 0;
-        for (EGLint i = 0; i < n; ++i) {
-            EGLDisplay d = eglGetPlatformDisplayEXT(EGL_PLATFORM_DEVICE_EXT, devices[i], nullptr);
-            if (try_display(d, "device " + std::to_string(i))) return;
-        }
-        if (n == 0) why_ += "no EGL device; ";
-    } else {
-        why_ += "device: no EGL_EXT_platform_device; ";
-    }
-    if (why_.size() >= 2) why_.resize(why_.size() - 2);
 }
 
-// One display: initialise, bind desktop GL, create a 3.3 core context without a surface
-// (EGL_KHR_surfaceless_context) and make it current; on failure, the reason is appended to why_.
-// Displays are never terminated: eglTerminate unloads Mesa's driver, which leaves blocks that
-// LeakSanitizer then reports (the CI's ASan run). An initialised display is the process's, and
-// the next Context's eglInitialize of it finds it so.
-bool Context::try_display(EGLDisplay display, const std::string& name) {
-    const auto fail = [&](const std::string& reason) {
-        why_ += name + ": " + reason + "; ";
-        return false;
-    };
-    if (display == EGL_NO_DISPLAY) return fail(egl_error("eglGetPlatformDisplayEXT"));
-    EGLint major = 0, minor = 0;
-    if (!eglInitialize(display, &major, &minor)) return fail(egl_error("eglInitialize"));
-    if (!epoxy_has_egl_extension(display, "EGL_KHR_surfaceless_context")) return fail("no EGL_KHR_surfaceless_context");
-    if (!eglBindAPI(EGL_OPENGL_API)) return fail(egl_error("eglBindAPI(EGL_OPENGL_API)"));
-    EGLConfig config = EGL_NO_CONFIG_KHR;
-    if (!epoxy_has_egl_extension(display, "EGL_KHR_no_config_context")) {
-        const EGLint want[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
-        EGLint n = 0;
-        if (!eglChooseConfig(display, want, &config, 1, &n) || n < 1) return fail("no EGL config for desktop OpenGL");
-    }
-    const EGLint attributes[] = {
-        EGL_CONTEXT_MAJOR_VERSION,           3,       EGL_CONTEXT_MINOR_VERSION, 3, EGL_CONTEXT_OPENGL_PROFILE_MASK,
-        EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
-    EGLContext context = eglCreateContext(display, config, EGL_NO_CONTEXT, attributes);
-    if (context == EGL_NO_CONTEXT) return fail(egl_error("eglCreateContext(3.3 core)"));
-    if (!eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, context)) {
-        eglDestroyContext(display, context);
-        return fail(egl_error("eglMakeCurrent"));
-    }
-    if (epoxy_gl_version() < 33) {
-        eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
-        eglDestroyContext(display, context);
-        return fail("OpenGL below 3.3");
-    }
-    display_ = display;
-    context_ = context;
-    why_.clear();
-    return true;
-}
-
-Context::~Context() {
-    if (!ok()) return;
-    eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
-    eglDestroyContext(display_, context_);
-    eglReleaseThread(); // and no eglTerminate (try_display)
-}
-
-std::string Context::renderer() const {
-    return std::string(reinterpret_cast<const char*>(glGetString(GL_RENDERER))) + ", OpenGL " +
-           reinterpret_cast<const char*>(glGetString(GL_VERSION));
-}
+std::string Context::renderer() const { return glance::gl_detail::renderer_name(); }
 
 std::string shader_file(const std::string& name) {
     std::ifstream in(std::string(GLANCE_SHADER_DIR) + "/" + name, std::ios::binary);

@@ -6,33 +6,29 @@
 #include <glance/fresnel_model.h>
 #include <glance/shading.h>
 
-#include <epoxy/egl.h>
+#include "gl/context.h"
+
 #include <epoxy/gl.h>
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <memory>
 #include <string>
 #include <vector>
 
 namespace gltest {
 
-/// A GL 3.3 core context, current on this thread while the object lives: Mesa's surfaceless
-/// platform (EGL_MESA_platform_surfaceless; llvmpipe where there is no GPU), else each EGL device
-/// (EGL_EXT_platform_device). ok() is false, and why() says what was tried, where none works.
+/// glance_gl's headless context (src/gl/context.h), current on this thread while the object
+/// lives; ok() is false, and why() says what was tried, where none can be made.
 class Context {
   public:
     Context();
-    ~Context();
-    Context(const Context&) = delete;
-    Context& operator=(const Context&) = delete;
-    bool ok() const { return context_ != EGL_NO_CONTEXT; }
+    bool ok() const { return context_ != nullptr; }
     const std::string& why() const { return why_; }
     std::string renderer() const; ///< GL_RENDERER and GL_VERSION
 
   private:
-    bool try_display(EGLDisplay display, const std::string& name);
-    EGLDisplay display_ = EGL_NO_DISPLAY; ///< initialised, never terminated (see try_display)
-    EGLContext context_ = EGL_NO_CONTEXT;
+    std::unique_ptr<glance::gl_detail::HeadlessContext> context_;
     std::string why_;
 };
 

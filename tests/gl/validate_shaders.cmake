@@ -21,7 +21,9 @@ set(units
   "render_mesh|vert|render_mesh.vert"
   "render_fullscreen|vert|render_fullscreen.vert"
   "render_accumulate|frag|render_accumulate.frag"
-  "shadow_depth|frag|shadow_depth.frag")
+  "shadow_depth|frag|shadow_depth.frag"
+  "tonemap|vert,frag|tonemap.glsl,main"
+  "present|frag|tonemap.glsl,present.frag")
 set(versions version_330.glsl version_300es.glsl)
 
 file(REMOVE_RECURSE "${WORK_DIR}")

@@ -1,0 +1,146 @@
+// The OpenGL objects of objects.h.
+#include "gl/objects.h"
+
+#include "glance/error.h"
+#include "gl/shaders.h"
+
+#include <algorithm>
+#include <cstdio>
+
+namespace glance::gl_detail {
+
+std::string_view shader(std::string_view name) {
+    for (std::size_t i = 0; i < kEmbeddedShaderCount; ++i)
+        if (kEmbeddedShaders[i].name == name) return kEmbeddedShaders[i].text;
+    throw Error("OpenGL: the built-in shader " + std::string(name) + " is missing");
+}
+
+namespace {
+
+// The stage's files after version_330.glsl, one glShaderSource string each (docs/GLSL.md).
+GLuint compile(GLenum stage, const std::vector<std::string_view>& files) {
+    std::vector<const GLchar*> strings;
+    std::vector<GLint> lengths;
+    std::vector<std::string_view> texts{shader("version_330.glsl")};
+    for (std::string_view f : files) texts.push_back(shader(f));
+    for (std::string_view t : texts) {
+        strings.push_back(t.data());
+        lengths.push_back(GLint(t.size()));
+    }
+    const GLuint s = glCreateShader(stage);
+    glShaderSource(s, GLsizei(strings.size()), strings.data(), lengths.data());
+    glCompileShader(s);
+    GLint ok = GL_FALSE, length = 0;
+    glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
+    if (ok == GL_TRUE) return s;
+    glGetShaderiv(s, GL_INFO_LOG_LENGTH, &length);
+    std::string log(std::size_t(std::max(length, 1)), '\0');
+    GLsizei written = 0;
+    glGetShaderInfoLog(s, GLsizei(log.size()), &written, log.data());
+    log.resize(std::size_t(written));
+    glDeleteShader(s);
+    std::replace(log.begin(), log.end(), '\n', ' ');
+    throw Error("OpenGL: compiling " + std::string(files.back()) + " failed: " + log);
+}
+
+} // namespace
+
+Program::Program(const std::vector<std::string_view>& vertex, const std::vector<std::string_view>& fragment) {
+    const GLuint vs = compile(GL_VERTEX_SHADER, vertex);
+    GLuint fs = 0;
+    try {
+        fs = compile(GL_FRAGMENT_SHADER, fragment);
+    } catch (...) {
+        glDeleteShader(vs);
+        throw;
+    }
+    id_ = glCreateProgram();
+    glAttachShader(id_, vs);
+    glAttachShader(id_, fs);
+    glLinkProgram(id_);
+    glDeleteShader(vs);
+    glDeleteShader(fs);
+    GLint ok = GL_FALSE;
+    glGetProgramiv(id_, GL_LINK_STATUS, &ok);
+    if (ok != GL_TRUE) {
+        glDeleteProgram(id_);
+        throw Error("OpenGL: linking the program of " + std::string(fragment.back()) + " failed");
+    }
+}
+
+void Program::set(const std::string& name, const FresnelParams& p) const {
+    set(name + ".model", int(p.model));
+    set(name + ".surface.conductor", p.surface.conductor ? 1 : 0);
+    set(name + ".surface.f0_given", p.surface.f0_given ? 1 : 0);
+    set(name + ".surface.eta", p.surface.eta);
+    set(name + ".surface.k", p.surface.k);
+    set(name + ".surface.f0", p.surface.f0);
+    set(name + ".param", p.param);
+}
+
+void Program::set(const std::string& name, const ShadingInputs& in) const {
+    set(name + ".kd", in.kd);
+    set(name + ".ks", in.ks);
+    set(name + ".shininess", in.shininess);
+    set(name + ".fresnel", in.fresnel);
+    set(name + ".light_direction", in.light_direction);
+    set(name + ".light_irradiance", in.light_irradiance);
+    for (int i = 0; i < 9; ++i) set(name + ".ambient_sh[" + std::to_string(i) + "]", in.ambient_sh[std::size_t(i)]);
+    set(name + ".map_cos", in.map_cos);
+    set(name + ".map_sin", in.map_sin);
+}
+
+MeshBuffers::MeshBuffers(const Mesh& m) {
+    glGenVertexArrays(1, &vao_);
+    glGenBuffers(2, vbo_);
+    glGenBuffers(1, &ibo_);
+    glBindVertexArray(vao_);
+    const auto attribute = [&](GLuint index, const std::vector<glm::vec3>& data) {
+        glBindBuffer(GL_ARRAY_BUFFER, vbo_[index]);
+        glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(data.size() * sizeof(glm::vec3)), data.data(), GL_STATIC_DRAW);
+        glVertexAttribPointer(index, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
+        glEnableVertexAttribArray(index);
+    };
+    attribute(0, m.positions);
+    attribute(1, m.normals);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ibo_);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(m.indices.size() * sizeof(std::uint32_t)), m.indices.data(), GL_STATIC_DRAW);
+    glBindVertexArray(0);
+    count_ = GLsizei(m.indices.size());
+}
+
+MeshBuffers::~MeshBuffers() {
+    glDeleteVertexArrays(1, &vao_);
+    glDeleteBuffers(2, vbo_);
+    glDeleteBuffers(1, &ibo_);
+}
+
+void MeshBuffers::draw() const {
+    glBindVertexArray(vao_);
+    glDrawElements(GL_TRIANGLES, count_, GL_UNSIGNED_INT, nullptr);
+}
+
+void define_texture(GLuint id, int w, int h, GLenum internal, GLenum format, GLenum type, const void* data) {
+    glBindTexture(GL_TEXTURE_2D, id);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    glTexImage2D(GL_TEXTURE_2D, 0, GLint(internal), w, h, 0, format, type, data);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST); // level 0 only: complete
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+}
+
+void check_complete(const char* what) {
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+        throw Error(std::string("OpenGL: the ") + what + " framebuffer is incomplete");
+}
+
+void check_no_error(const char* during) {
+    if (const GLenum e = glGetError(); e != GL_NO_ERROR) {
+        char buf[96];
+        std::snprintf(buf, sizeof buf, "OpenGL: error 0x%04x %s", unsigned(e), during);
+        throw Error(buf);
+    }
+}
+
+} // namespace glance::gl_detail

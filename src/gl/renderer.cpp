@@ -1,0 +1,429 @@
+// glance::GlRenderer (glance/gl.h, docs/GL.md): the OpenGL backend's passes in a context the
+// caller owns. The shading inputs, the map, the camera frame and the meshes come from the CPU's
+// code and data (resolve_shading, Environment::image, Scene); the shaders are those of shaders/,
+// built in.
+#include "glance/gl.h"
+
+#include "glance/angles.h"
+#include "glance/error.h"
+#include "gl/context.h"
+#include "gl/objects.h"
+
+#include <epoxy/gl.h>
+#include <glm/glm.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace glance {
+
+namespace {
+
+using namespace gl_detail;
+
+constexpr int kShadowMapSize = 2048;
+constexpr int kSpheresPerDraw = 64; // u_spheres[64] in render.glsl
+
+// ---- The camera and the light ----------------------------------------------------------------
+
+// render.cpp's camera_frame: u, v, w in double from the validated camera, then float.
+struct Frame {
+    glm::vec3 origin, u, v, w;
+    float tan_half, aspect;
+};
+
+Frame camera_frame(const Camera& cam, const Film& film) {
+    const glm::dvec3 wd = glm::normalize(glm::dvec3(cam.position) - glm::dvec3(cam.look_at));
+    const glm::dvec3 ud = glm::normalize(glm::cross(glm::dvec3(cam.up), wd));
+    return {cam.position, glm::vec3(ud), glm::vec3(glm::cross(wd, ud)), glm::vec3(wd),
+            std::tan(radians(0.5f * cam.fov_deg)), float(film.width) / float(film.height)};
+}
+
+// World → clip of the pinhole, with its near and far planes around the scene's bounding
+// sphere, shifted in x and y so that the pixel centres the rasteriser samples see the points at
+// offset jitter in each pixel (the depth is unchanged by the shift).
+glm::mat4 view_projection(const Frame& f, const Bounds& b, int width, int height, glm::vec2 jitter) {
+    const glm::dvec3 o(f.origin), c(b.center());
+    const double r = std::max(double(b.radius()), 1e-6 * std::max(1.0, glm::length(c)));
+    const double d = glm::length(c - o);
+    const double far = d + 1.01 * r + 1e-6 * d;
+    const double near = std::max(d - 1.01 * r, far * 1e-5);
+    glm::dmat4 view(1.0); // rows u, v, w; columns in glm are [col][row]
+    const glm::dvec3 u(f.u), v(f.v), w(f.w);
+    for (int i = 0; i < 3; ++i) {
+        view[i][0] = u[i];
+        view[i][1] = v[i];
+        view[i][2] = w[i];
+    }
+    view[3][0] = -glm::dot(u, o);
+    view[3][1] = -glm::dot(v, o);
+    view[3][2] = -glm::dot(w, o);
+    glm::dmat4 proj(0.0);
+    proj[0][0] = 1.0 / (double(f.tan_half) * double(f.aspect));
+    proj[1][1] = 1.0 / double(f.tan_half);
+    proj[2][2] = -(far + near) / (far - near);
+    proj[3][2] = -2.0 * far * near / (far - near);
+    proj[2][3] = -1.0;
+    // NDC shift: the sample at (px + jx, py + jy), image row 0 at the top, lands on the centre.
+    glm::dmat4 shift(1.0);
+    shift[3][0] = 2.0 * (0.5 - double(jitter.x)) / width;
+    shift[3][1] = 2.0 * (double(jitter.y) - 0.5) / height;
+    return glm::mat4(shift * proj * view);
+}
+
+// The orthographic box toward the light around the scene's bounding sphere.
+struct LightBox {
+    glm::mat4 matrix;            ///< world → the light's NDC
+    glm::vec3 origin, u, v;      ///< the face toward the light: centre and half extents
+    float texel, depth_scale;
+};
+
+LightBox light_box(glm::vec3 light, const Bounds& b) {
+    const glm::dvec3 l = glm::normalize(glm::dvec3(light));
+    const glm::dvec3 helper = std::abs(l.y) < 0.9 ? glm::dvec3(0, 1, 0) : glm::dvec3(1, 0, 0);
+    const glm::dvec3 u = glm::normalize(glm::cross(helper, l)), v = glm::cross(l, u);
+    const glm::dvec3 c(b.center());
+    const double r = 1.01 * std::max(double(b.radius()), 1e-6);
+    glm::dmat4 m(1.0); // x = u·(p − c)/r, y = v·(p − c)/r, z = −l·(p − c)/r
+    for (int i = 0; i < 3; ++i) {
+        m[i][0] = u[i] / r;
+        m[i][1] = v[i] / r;
+        m[i][2] = -l[i] / r;
+    }
+    m[3][0] = -glm::dot(u, c) / r;
+    m[3][1] = -glm::dot(v, c) / r;
+    m[3][2] = glm::dot(l, c) / r;
+    return {glm::mat4(m), glm::vec3(c + r * l), glm::vec3(r * u), glm::vec3(r * v), float(2.0 * r / kShadowMapSize),
+            float(0.5 / r)};
+}
+
+// One stratified pattern for every pixel: the centre for 1, a jittered grid (fixed jitter from a
+// hash) for a square count, otherwise n-rooks with a fixed permutation.
+std::vector<glm::vec2> sample_offsets(int n) {
+    if (n == 1) return {{0.5f, 0.5f}};
+    const auto hash = [](std::uint32_t x) {
+        const std::uint32_t state = x * 747796405u + 2891336453u;
+        const std::uint32_t word = ((state >> ((state >> 28u) + 4u)) ^ state) * 277803737u;
+        return (word >> 22u) ^ word;
+    };
+    const auto unit = [](std::uint32_t x) { return float(x >> 8) * (1.0f / 16777216.0f); };
+    std::vector<glm::vec2> s(static_cast<std::size_t>(n));
+    const int root = int(std::lround(std::sqrt(float(n))));
+    std::vector<int> perm(static_cast<std::size_t>(n));
+    for (int k = 0; k < n; ++k) perm[std::size_t(k)] = k;
+    for (int k = n - 1; k > 0; --k) std::swap(perm[std::size_t(k)], perm[hash(0x51ed27u + std::uint32_t(k)) % std::uint32_t(k + 1)]);
+    for (int k = 0; k < n; ++k) {
+        const float jx = unit(hash(std::uint32_t(k) * 2u + 1u)), jy = unit(hash((std::uint32_t(k) * 2u + 2u) * 0x9e3779b9u));
+        s[std::size_t(k)] = root * root == n ? glm::vec2((float(k % root) + jx) / float(root), (float(k / root) + jy) / float(root))
+                                             : glm::vec2((float(k) + jx) / float(n), (float(perm[std::size_t(k)]) + jy) / float(n));
+    }
+    return s;
+}
+
+const std::vector<std::string_view> kSurfaceFiles = {"fresnel.glsl", "envmap.glsl", "shading.glsl", "render.glsl"};
+std::vector<std::string_view> surface(std::string_view main) {
+    std::vector<std::string_view> files = kSurfaceFiles;
+    files.push_back(main);
+    return files;
+}
+
+void draw_spheres(const Program& p, const std::vector<Sphere>& spheres, GLuint empty_vao) {
+    glBindVertexArray(empty_vao);
+    for (std::size_t first = 0; first < spheres.size(); first += kSpheresPerDraw) {
+        const std::size_t n = std::min<std::size_t>(kSpheresPerDraw, spheres.size() - first);
+        std::vector<glm::vec4> data(n);
+        for (std::size_t i = 0; i < n; ++i) data[i] = glm::vec4(spheres[first + i].center, spheres[first + i].radius);
+        glUniform4fv(p.at("u_spheres[0]"), GLsizei(n), &data[0][0]);
+        p.set("u_sphere_count", int(n));
+        glDrawArrays(GL_TRIANGLES, 0, 3);
+    }
+}
+
+
+} // namespace
+
+struct GlRenderer::Impl {
+    // The programs: surfaces, background, accumulation, presentation; the shadow map's on demand.
+    Program mesh{{"render_mesh.vert"}, surface("render_mesh.frag")};
+    Program sphere{{"render_fullscreen.vert"}, surface("render_sphere.frag")};
+    Program background{{"render_fullscreen.vert"}, surface("render_background.frag")};
+    Program accumulate{{"render_fullscreen.vert"}, {"render_accumulate.frag"}};
+    Program present{{"render_fullscreen.vert"}, {"tonemap.glsl", "present.frag"}};
+    std::unique_ptr<Program> shadow_mesh, shadow_sphere;
+    VertexArray empty_vao;
+
+    // What was uploaded.
+    std::vector<std::unique_ptr<MeshBuffers>> meshes;
+    std::vector<Sphere> spheres;
+    Bounds bounds;
+    const Environment* env = nullptr;
+    Texture env_texture;
+    int max_texture = 0, max_film = 0;
+
+    // The shadow map, valid for one light direction and scene.
+    Texture shadow_map;
+    Framebuffer shadow_fbo;
+    bool shadow_valid = false;
+    glm::vec3 shadow_light{0.0f};
+
+    // The targets: pass 0 draws straight into the sum (colour + depth); later passes draw into
+    // the pass target (sharing the depth) and are added to the sum.
+    Texture sum_colour, pass_colour, depth;
+    Framebuffer sum_fbo, pass_fbo;
+    int width = 0, height = 0;
+    int passes = 0;
+    bool transparent = false;
+
+    Impl() {
+        GLint max_renderbuffer = 0, max_viewport[2] = {0, 0};
+        glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max_texture);
+        glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &max_renderbuffer);
+        glGetIntegerv(GL_MAX_VIEWPORT_DIMS, max_viewport);
+        max_film = std::min({max_texture, max_renderbuffer, max_viewport[0], max_viewport[1]});
+        glActiveTexture(GL_TEXTURE1);
+        define_texture(shadow_map.id, 1, 1, GL_DEPTH_COMPONENT32F, GL_DEPTH_COMPONENT, GL_FLOAT, nullptr);
+    }
+
+    void resize(int w, int h) {
+        if (w == width && h == height) return;
+        if (w > max_film || h > max_film)
+            throw Error("size", "wider or taller than this OpenGL's " + std::to_string(max_film) + " pixels");
+        glActiveTexture(GL_TEXTURE2);
+        define_texture(sum_colour.id, w, h, GL_RGBA32F, GL_RGBA, GL_FLOAT, nullptr);
+        define_texture(pass_colour.id, w, h, GL_RGBA32F, GL_RGBA, GL_FLOAT, nullptr);
+        define_texture(depth.id, w, h, GL_DEPTH_COMPONENT32F, GL_DEPTH_COMPONENT, GL_FLOAT, nullptr);
+        for (const auto& [fbo, colour] : {std::pair{sum_fbo.id, sum_colour.id}, std::pair{pass_fbo.id, pass_colour.id}}) {
+            glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+            glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, colour, 0);
+            glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, depth.id, 0);
+            glDrawBuffer(GL_COLOR_ATTACHMENT0);
+            check_complete("RGBA32F render");
+        }
+        glBindFramebuffer(GL_FRAMEBUFFER, 0);
+        width = w;
+        height = h;
+        passes = 0;
+    }
+
+    void render_shadow_map(const LightBox& light, const ShadingInputs& shading) {
+        if (!shadow_mesh) {
+            shadow_mesh = std::make_unique<Program>(std::vector<std::string_view>{"render_mesh.vert"},
+                                                    std::vector<std::string_view>{"shadow_depth.frag"});
+            shadow_sphere = std::make_unique<Program>(std::vector<std::string_view>{"render_fullscreen.vert"},
+                                                      surface("shadow_sphere.frag"));
+        }
+        glActiveTexture(GL_TEXTURE1);
+        define_texture(shadow_map.id, kShadowMapSize, kShadowMapSize, GL_DEPTH_COMPONENT32F, GL_DEPTH_COMPONENT, GL_FLOAT, nullptr);
+        glBindFramebuffer(GL_FRAMEBUFFER, shadow_fbo.id);
+        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, shadow_map.id, 0);
+        glDrawBuffer(GL_NONE);
+        glReadBuffer(GL_NONE);
+        check_complete("shadow map's");
+        glViewport(0, 0, kShadowMapSize, kShadowMapSize);
+        glDisable(GL_BLEND);
+        glEnable(GL_DEPTH_TEST);
+        glDepthFunc(GL_LESS);
+        glDepthMask(GL_TRUE);
+        glClearDepth(1.0);
+        glClear(GL_DEPTH_BUFFER_BIT);
+        shadow_mesh->use();
+        shadow_mesh->set("u_view_projection", light.matrix);
+        for (const auto& m : meshes) m->draw();
+        shadow_sphere->use();
+        shadow_sphere->set("u_shading", shading);
+        shadow_sphere->set("u_light_matrix", light.matrix);
+        shadow_sphere->set("u_light_origin", light.origin);
+        shadow_sphere->set("u_light_u", light.u);
+        shadow_sphere->set("u_light_v", light.v);
+        shadow_sphere->set("u_map_size", glm::vec2(float(kShadowMapSize)));
+        draw_spheres(*shadow_sphere, spheres, empty_vao.id);
+        shadow_valid = true;
+        shadow_light = shading.light_direction;
+    }
+};
+
+GlRenderer::GlRenderer(const Scene& scene, const Environment& env) : impl_(std::make_unique<Impl>()) {
+    set_scene(scene);
+    set_environment(env);
+}
+
+GlRenderer::~GlRenderer() = default;
+
+void GlRenderer::set_scene(const Scene& scene) {
+    Impl& r = *impl_;
+    r.meshes.clear();
+    for (const Mesh& m : scene.meshes)
+        if (!m.indices.empty()) r.meshes.push_back(std::make_unique<MeshBuffers>(m));
+    r.spheres = scene.spheres;
+    r.bounds = scene.bounds();
+    r.shadow_valid = false;
+    r.passes = 0;
+    check_no_error("uploading the meshes");
+}
+
+void GlRenderer::set_environment(const Environment& env, bool upload_map) {
+    Impl& r = *impl_;
+    if (upload_map) {
+        const Image& map = env.image();
+        if (map.width > r.max_texture || map.height > r.max_texture)
+            throw Error("OpenGL: the environment map is " + std::to_string(map.width) + "x" + std::to_string(map.height) +
+                        ", past this OpenGL's texture limit of " + std::to_string(r.max_texture));
+        glActiveTexture(GL_TEXTURE0);
+        define_texture(r.env_texture.id, map.width, map.height, map.channels == 4 ? GL_RGBA32F : GL_RGB32F,
+                       map.channels == 4 ? GL_RGBA : GL_RGB, GL_FLOAT, map.pixels.data());
+        check_no_error("uploading the environment map");
+    }
+    r.env = &env;
+    r.passes = 0;
+}
+
+void GlRenderer::render_pass(const ValidSettings& valid, int k) {
+    Impl& r = *impl_;
+    const RenderSettings& s = valid.get();
+    const Film& film = s.film;
+    if (k < 0 || k >= film.spp) throw Error("spp", "pass " + std::to_string(k) + " is not one of the film's samples");
+    if (k != 0 && k != r.passes) throw Error("spp", "passes are added in order, from pass 0");
+    check_camera_placement(s.camera, r.bounds);
+    r.resize(film.width, film.height);
+    const ShadingInputs shading = resolve_shading(s.look, *r.env);
+    const Interface surface_interface = interface_of(s.look.material);
+    const FresnelParams schlick = resolve_fresnel({FresnelModel::Schlick}, surface_interface);
+    const FresnelParams exact = resolve_fresnel({FresnelModel::Exact}, surface_interface);
+    const Frame cam = camera_frame(s.camera, film);
+    r.transparent = film.background.kind == Background::Kind::Transparent;
+    const LightBox light = light_box(shading.light_direction, r.bounds);
+    if (s.look.shadows && k == 0 && !(r.shadow_valid && r.shadow_light == shading.light_direction))
+        r.render_shadow_map(light, shading);
+
+    glActiveTexture(GL_TEXTURE2);
+    glBindTexture(GL_TEXTURE_2D, k == 0 ? 0 : r.pass_colour.id); // unit 2: u_pass, while accumulating
+    glActiveTexture(GL_TEXTURE1);
+    glBindTexture(GL_TEXTURE_2D, r.shadow_map.id);
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, r.env_texture.id);
+    glViewport(0, 0, film.width, film.height);
+
+    const int background = s.look.aov != Aov::Shaded || r.transparent              ? 2
+                           : film.background.kind == Background::Kind::Colour ? 1
+                                                                              : 0;
+    const glm::vec2 jitter = sample_offsets(film.spp)[std::size_t(k)];
+    const glm::mat4 vp = view_projection(cam, r.bounds, film.width, film.height, jitter);
+    const auto set_common = [&](const Program& p) {
+        p.use();
+        p.set("u_shading", shading);
+        p.set("u_schlick", schlick);
+        p.set("u_exact", exact);
+        p.set("u_aov", s.look.aov == Aov::Fresnel ? 1 : s.look.aov == Aov::SchlickError ? 2 : 0);
+        p.set("u_env", 0);
+        p.set("u_camera_position", cam.origin);
+        p.set("u_camera_u", cam.u);
+        p.set("u_camera_v", cam.v);
+        p.set("u_camera_w", cam.w);
+        p.set("u_tan_half", cam.tan_half);
+        p.set("u_aspect", cam.aspect);
+        p.set("u_film", glm::vec2(float(film.width), float(film.height)));
+        p.set("u_jitter", jitter);
+        p.set("u_view_projection", vp);
+        p.set("u_shadows", s.look.shadows ? 1 : 0);
+        p.set("u_shadow_map", 1);
+        p.set("u_light_matrix", light.matrix);
+        p.set("u_shadow_texel", light.texel);
+        p.set("u_shadow_depth_scale", light.depth_scale);
+    };
+
+    // The pass: surfaces nearest first by depth, then the background where none was drawn.
+    glBindFramebuffer(GL_FRAMEBUFFER, k == 0 ? r.sum_fbo.id : r.pass_fbo.id);
+    glDisable(GL_BLEND);
+    glEnable(GL_DEPTH_TEST);
+    glDepthMask(GL_TRUE);
+    glDepthFunc(GL_LESS);
+    glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+    glClearDepth(1.0);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    set_common(r.mesh);
+    for (const auto& m : r.meshes) m->draw();
+    set_common(r.sphere);
+    draw_spheres(r.sphere, r.spheres, r.empty_vao.id);
+    set_common(r.background);
+    r.background.set("u_background", background);
+    r.background.set("u_background_colour", film.background.colour);
+    glDepthFunc(GL_LEQUAL);
+    glDepthMask(GL_FALSE);
+    glBindVertexArray(r.empty_vao.id);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    if (k > 0) { // added to the sum
+        glBindFramebuffer(GL_FRAMEBUFFER, r.sum_fbo.id);
+        glDisable(GL_DEPTH_TEST);
+        glEnable(GL_BLEND);
+        glBlendEquation(GL_FUNC_ADD);
+        glBlendFunc(GL_ONE, GL_ONE);
+        r.accumulate.use();
+        r.accumulate.set("u_pass", 2);
+        glDrawArrays(GL_TRIANGLES, 0, 3);
+        glDisable(GL_BLEND);
+    }
+    glDepthMask(GL_TRUE);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    r.passes = k + 1;
+    check_no_error("during the render");
+}
+
+int GlRenderer::passes() const { return impl_->passes; }
+
+Image GlRenderer::resolve() const {
+    const Impl& r = *impl_;
+    if (r.passes == 0) throw Error("OpenGL: nothing rendered yet");
+    std::vector<float> sum(std::size_t(r.width) * std::size_t(r.height) * 4);
+    glBindFramebuffer(GL_FRAMEBUFFER, r.sum_fbo.id);
+    glReadBuffer(GL_COLOR_ATTACHMENT0);
+    glPixelStorei(GL_PACK_ALIGNMENT, 4);
+    glReadPixels(0, 0, r.width, r.height, GL_RGBA, GL_FLOAT, sum.data());
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    check_no_error("reading the render back");
+
+    // The CPU's resolve: the mean, or with a transparent background the mean over the samples
+    // that hit and alpha = coverage. GL's row 0 is the bottom: flipped.
+    Image img(r.width, r.height, r.transparent ? 4 : 3);
+    const float n = float(r.passes);
+    for (int py = 0; py < r.height; ++py)
+        for (int px = 0; px < r.width; ++px) {
+            const float* in = &sum[(std::size_t(r.height - 1 - py) * std::size_t(r.width) + std::size_t(px)) * 4];
+            float* out = img.at(px, py);
+            const float coverage = in[3];
+            const float inv = 1.0f / (r.transparent && coverage > 0.0f ? coverage : n);
+            out[0] = in[0] * inv;
+            out[1] = in[1] * inv;
+            out[2] = in[2] * inv;
+            if (r.transparent) out[3] = coverage / n;
+        }
+    return img;
+}
+
+void GlRenderer::present(const WriteOptions& options, int x, int y, int w, int h) const {
+    const Impl& r = *impl_;
+    if (r.passes == 0 || w <= 0 || h <= 0) return;
+    glViewport(x, y, w, h);
+    glDisable(GL_DEPTH_TEST);
+    glDisable(GL_BLEND);
+    glDisable(GL_SCISSOR_TEST);
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, r.sum_colour.id);
+    r.present.use();
+    r.present.set("u_sum", 0);
+    r.present.set("u_film", glm::vec2(float(r.width), float(r.height)));
+    glUniform4f(r.present.at("u_viewport"), float(x), float(y), float(w), float(h));
+    r.present.set("u_passes", float(r.passes));
+    r.present.set("u_transparent", r.transparent ? 1 : 0);
+    r.present.set("u_scale", std::exp2(options.exposure));
+    r.present.set("u_tone_map", int(options.tone_map));
+    glBindVertexArray(r.empty_vao.id);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glBindVertexArray(0);
+}
+
+std::string GlRenderer::renderer_name() const { return gl_detail::renderer_name(); }
+
+} // namespace glance
