@@ -78,6 +78,7 @@ add_library(glance_objects OBJECT
   src/render/embree_scene.cpp
   src/render/sampling.cpp
   src/render/render.cpp
+  src/render/note_panels.cpp
   src/plot/canvas.cpp
 )
 set_target_properties(glance_objects PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
@@ -124,6 +125,7 @@ add_library(glance_cli STATIC
   src/cli/render_command.cpp
   src/cli/fresnel_command.cpp
   src/cli/plot_command.cpp
+  src/cli/view_command.cpp
 )
 target_include_directories(glance_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_definitions(glance_cli PRIVATE GLANCE_VERSION="${PROJECT_VERSION}")
@@ -175,6 +177,23 @@ add_library(glance_gl_internal STATIC $<TARGET_OBJECTS:glance_gl_objects>)
 target_include_directories(glance_gl_internal PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(glance_gl_internal PUBLIC glance_internal PkgConfig::EPOXY)
 target_link_libraries(glance_cli PUBLIC glance_gl) # glance render --backend gl
+
+# The viewer (src/view, docs/VIEWER.md): a GLFW 3.3 window drawn by GlRenderer, with Dear ImGui
+# (Debian's libimgui-dev: the library, and its GLFW and OpenGL 3 backends as sources in the
+# package's examples, compiled here with libepoxy as the GL loader).
+find_package(glfw3 3.3 REQUIRED)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+set(IMGUI_BACKENDS /usr/share/doc/libimgui-dev/examples/backends)
+find_file(IMGUI_IMPL_GLFW imgui_impl_glfw.cpp PATHS ${IMGUI_BACKENDS} NO_DEFAULT_PATH REQUIRED)
+find_file(IMGUI_IMPL_OPENGL3 imgui_impl_opengl3.cpp PATHS ${IMGUI_BACKENDS} NO_DEFAULT_PATH REQUIRED)
+add_library(glance_view STATIC src/view/orbit.cpp src/view/viewer.cpp ${IMGUI_IMPL_GLFW} ${IMGUI_IMPL_OPENGL3})
+set_source_files_properties(${IMGUI_IMPL_GLFW} ${IMGUI_IMPL_OPENGL3} PROPERTIES COMPILE_OPTIONS "-w") # not glance's code
+set_source_files_properties(${IMGUI_IMPL_OPENGL3} PROPERTIES COMPILE_DEFINITIONS IMGUI_IMPL_OPENGL_LOADER_CUSTOM
+  COMPILE_OPTIONS "-w;-include;epoxy/gl.h")
+target_include_directories(glance_view PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src PRIVATE ${IMGUI_INCLUDEDIR}/backends)
+set_source_files_properties(src/view/orbit.cpp src/view/viewer.cpp PROPERTIES COMPILE_OPTIONS "${GLANCE_WARNINGS}")
+target_link_libraries(glance_view PUBLIC glance glance_gl PRIVATE glfw PkgConfig::IMGUI PkgConfig::EPOXY fmt::fmt)
+target_link_libraries(glance_cli PUBLIC glance_view) # glance view
 install(TARGETS glance_gl EXPORT glanceTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -278,6 +278,21 @@ Polarized reflectance_sp(int model, float param, ChannelInterface s, float c) {
 
 ChannelInterface channel(Interface s, int i) { return ChannelInterface(s.conductor, s.f0_given, s.eta[i], s.k[i], s.f0[i]); }
 
+/// p with what a program fixed at compile time put in place of its fields: defining
+/// GLANCE_FRESNEL_MODEL (a FRESNEL_MODEL_* value), GLANCE_FRESNEL_CONDUCTOR and
+/// GLANCE_FRESNEL_F0_GIVEN (0 or 1) before these files promises that every FresnelParams passed
+/// here has those values, and lets the compiler drop every other form. Drivers that run both
+/// sides of a branch under a mask (Mesa's llvmpipe does, per SIMD batch) then pay for one form
+/// only, not for all six. Without the defines, p as it is.
+FresnelParams specialised(FresnelParams p) {
+#ifdef GLANCE_FRESNEL_MODEL
+    p.model = GLANCE_FRESNEL_MODEL;
+    p.surface.conductor = GLANCE_FRESNEL_CONDUCTOR != 0;
+    p.surface.f0_given = GLANCE_FRESNEL_F0_GIVEN != 0;
+#endif
+    return p;
+}
+
 /// F per channel for c = N V; a dielectric's three channels are one value.
 vec3 reflectance(FresnelParams p, float c) {
     if (p.model == FRESNEL_MODEL_CONSTANT) return p.param;

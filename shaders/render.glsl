@@ -8,7 +8,6 @@
 uniform ShadingInputs u_shading;   ///< glance::resolve_shading(look, env), field by field
 uniform FresnelParams u_schlick;   ///< Aov::SchlickError: the material's Schlick ...
 uniform FresnelParams u_exact;     ///< ... and exact reflectance
-uniform int u_aov;                 ///< 0 shaded, 1 F (Aov::Fresnel), 2 |Schlick - exact| (Aov::SchlickError)
 uniform sampler2D u_env;           ///< the lat-long map, Environment::image() (envmap.glsl)
 
 // The camera of render.cpp's camera_frame: origin, the frame u, v, w (made in double, then
@@ -19,8 +18,18 @@ uniform vec2 u_film;
 uniform vec2 u_jitter;
 uniform mat4 u_view_projection;    ///< world -> clip, jittered by u_jitter (depth unaffected)
 
+// Choices the backend fixes at compile time, one program per combination (docs/GL.md), so
+// that a driver running both sides of a branch under a mask (llvmpipe) pays only for what is
+// drawn. GLANCE_AOV: 0 shaded, 1 F (Aov::Fresnel), 2 |Schlick - exact| (Aov::SchlickError).
+// GLANCE_SHADOWS: 1 looks visibility up in the shadow map, 0 lights every point.
+#ifndef GLANCE_AOV
+#define GLANCE_AOV 0
+#endif
+#ifndef GLANCE_SHADOWS
+#define GLANCE_SHADOWS 0
+#endif
+
 // The shadow map: an orthographic depth map toward the light (docs/GL.md).
-uniform int u_shadows;             ///< 1: look visibility up; 0: every point is lit
 uniform sampler2D u_shadow_map;    ///< depth in [0, 1], texelFetch only
 uniform mat4 u_light_matrix;       ///< world -> the light's NDC (orthographic)
 uniform float u_shadow_texel;      ///< one texel's width in world units
@@ -70,7 +79,7 @@ float nearest_sphere(vec3 o, vec3 d, out int k) {
 /// fraction of a 3 x 3 neighbourhood of texels that p, offset along n by a texel, is not
 /// behind, with a slope-scaled bias.
 float light_visibility(vec3 p, vec3 n) {
-    if (u_shadows == 0) return 1.0;
+    if (GLANCE_SHADOWS == 0) return 1.0;
     float nl = dot(n, u_shading.light_direction);
     if (!(nl > 0.0)) return 1.0;
     vec3 q = p + n * u_shadow_texel;
@@ -100,8 +109,8 @@ vec4 surface_colour(vec3 normal, vec3 dir, vec3 p) {
     if (dot(n, dir) > 0.0) n = -n;
     vec3 v = -dir;
     float c = view_cosine(n, v);
-    if (u_aov == 1) return vec4(reflectance(u_shading.fresnel, c), 1.0);
-    if (u_aov == 2) return vec4(abs(reflectance(u_schlick, c) - reflectance(u_exact, c)), 1.0);
+    if (GLANCE_AOV == 1) return vec4(reflectance(specialised(u_shading.fresnel), c), 1.0);
+    if (GLANCE_AOV == 2) return vec4(abs(reflectance(u_schlick, c) - reflectance(u_exact, c)), 1.0);
     vec3 env_at_r = env_radiance(u_env, u_shading.map_cos, u_shading.map_sin, mirror_direction(n, v));
     return vec4(shade(u_shading, n, v, env_at_r, light_visibility(p, n)), 1.0);
 }

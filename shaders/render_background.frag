@@ -3,14 +3,18 @@
 // colour; Transparent and the output variables: 0. Concatenated after version_330.glsl,
 // fresnel.glsl, envmap.glsl, shading.glsl and render.glsl.
 
-uniform int u_background;        ///< 0 environment, 1 colour, 2 nothing (transparent, or an AOV)
+// GLANCE_BACKGROUND, fixed at compile time (render.glsl): 0 environment, 1 colour, 2 nothing
+// (transparent, or an output variable).
+#ifndef GLANCE_BACKGROUND
+#define GLANCE_BACKGROUND 0
+#endif
 uniform vec3 u_background_colour;
 
 layout(location = 0) out vec4 frag_colour;
 
 void main() {
     vec3 colour = vec3(0.0);
-    if (u_background == 0) colour = env_radiance(u_env, u_shading.map_cos, u_shading.map_sin, camera_ray());
-    else if (u_background == 1) colour = u_background_colour;
+    if (GLANCE_BACKGROUND == 0) colour = env_radiance(u_env, u_shading.map_cos, u_shading.map_sin, camera_ray());
+    else if (GLANCE_BACKGROUND == 1) colour = u_background_colour;
     frag_colour = vec4(colour, 0.0);
 }

@@ -52,6 +52,6 @@ vec3 blinn_phong(ShadingInputs inputs, vec3 n, vec3 v, float light_visibility) {
 /// viewer, env_radiance_at_r = Env(mirror_direction(n, v)) (env_radiance of envmap.glsl),
 /// light_visibility in [0, 1].
 vec3 shade(ShadingInputs inputs, vec3 n, vec3 v, vec3 env_radiance_at_r, float light_visibility) {
-    vec3 f = reflectance(inputs.fresnel, view_cosine(n, v));
+    vec3 f = reflectance(specialised(inputs.fresnel), view_cosine(n, v));
     return (vec3(1.0) - f) * blinn_phong(inputs, n, v, light_visibility) + f * env_radiance_at_r;
 }

@@ -69,12 +69,16 @@ class GLANCE_API Environment {
     /// 8-bit version (the note's image c): scale so sky_level maps to 1, clamp to [0, 1], quantize
     /// to 8-bit sRGB, decode and scale back, so only the range above the sky is lost.
     Environment to_ldr() const;
+    /// The same map turned by rotate_deg about +Y instead (as constructing it so would give,
+    /// without searching the map for its light again): for a rotation slider.
+    Environment rotated(float rotate_deg) const;
 
   private:
     Image map_;
     float rotate_rad_;
     std::string name_;
     EnvLight light_;
+    glm::vec3 light_map_direction_{0.0f, 1.0f, 0.0f}; ///< light_.direction before the turn
     EnvStats stats_;
     IrradianceSH sh_; ///< map space
 };

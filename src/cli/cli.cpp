@@ -93,7 +93,8 @@ void name_value_forms(CLI::App& app) {
         {"", "backend", "cpu|gl"},      {"", "panels", "PANEL,..."},       {"fresnel", "model", "MODEL"},
         {"", "f90", "F90"},             {"", "k", "K"},                    {"", "angles", "DEG,..."},
         {"", "steps", "N"},             {"", "format", "table|csv|json"},  {"", "models", "MODEL,..."},
-        {"", "file", "FILE"},
+        {"", "file", "FILE"},            {"", "frames", "N"},
+        {"", "screenshot", "FILE"},     {"", "spin", "DEG"},
     };
     for (CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; }))
         for (CLI::Option* o : sub->get_options()) {
@@ -124,7 +125,7 @@ int run(int argc, char** argv) {
 
     RenderArgs render_args;
     CLI::App* render_cmd = app.add_subcommand("render", "Render a model under an environment map (also without a command)");
-    add_render_options(*render_cmd, render_args, true);
+    add_render_options(*render_cmd, render_args, OptionSet::Render);
 
     RenderArgs compare_args;
     compare_args.output = "compare.png";
@@ -132,10 +133,20 @@ int run(int argc, char** argv) {
     std::string panels;
     CLI::App* compare_cmd = app.add_subcommand("compare", "The note's four panels (constant 0.1, constant 0.5, "
                                                           "Schlick with an 8-bit map, Schlick with the HDR map) on one sheet");
-    add_render_options(*compare_cmd, compare_args, false);
+    add_render_options(*compare_cmd, compare_args, OptionSet::Compare);
     compare_cmd->add_option("--panels", panels,
                             "Extra panels, comma-separated: fresnel-aov (F as an image), diff (|Schlick - exact| x 10), "
                             "or a Fresnel model:\n" + model_help());
+
+    RenderArgs view_args;
+    ViewArgs va;
+    CLI::App* view_cmd = app.add_subcommand("view", "A window on the model: orbit, flip between the note's panels (keys 1-4), "
+                                                    "change every look parameter, drop in .hdr/.exr/.obj/.gltf files");
+    add_render_options(*view_cmd, view_args, OptionSet::View);
+    view_cmd->add_option("--frames", va.frames, "Render N frames, write --screenshot, and exit (scripts, tests, benchmarks)");
+    view_cmd->add_option("--screenshot", va.screenshot,
+                         "The image --frames writes, and the S key's (.png .exr .hdr .pfm; default glance-view-N.png)");
+    view_cmd->add_option("--spin", va.spin, "Turn the camera about the model by DEG degrees each frame")->capture_default_str();
 
     FresnelArgs fa;
     CLI::App* fresnel_cmd = app.add_subcommand("fresnel", "Reflectance against the angle of incidence, as a table");
@@ -169,7 +180,7 @@ int run(int argc, char** argv) {
     info_cmd->add_flag("--json", info_json, "Machine-readable output");
 
     name_value_forms(app);
-    render_args.command_line = compare_args.command_line = command_line(argc, argv);
+    render_args.command_line = compare_args.command_line = view_args.command_line = command_line(argc, argv);
 
     // A command line without a command renders: the first argument is a model or an option of
     // render. Options before a command are a mistake worth naming, as is a misspelled command.
@@ -224,6 +235,7 @@ int run(int argc, char** argv) {
     install_interrupt_cleanup();
     const Command command = *info_cmd      ? Command::Info
                             : *compare_cmd ? Command::Compare
+                            : *view_cmd    ? Command::View
                             : *fresnel_cmd ? Command::Fresnel
                             : *plot_cmd    ? Command::Plot
                                            : Command::Render; // "glance" alone renders the defaults
@@ -231,6 +243,7 @@ int run(int argc, char** argv) {
         switch (command) {
         case Command::Info: return do_info(info_path, info_json);
         case Command::Compare: return do_compare(compare_args, panels);
+        case Command::View: return do_view(view_args, va);
         case Command::Fresnel: return do_fresnel(fa);
         case Command::Plot: return do_plot(pa);
         case Command::Render: return do_render(render_args);

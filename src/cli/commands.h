@@ -19,7 +19,7 @@
 
 namespace glance::cli {
 
-enum class Command { Render, Compare, Fresnel, Plot, Info };
+enum class Command { Render, Compare, View, Fresnel, Plot, Info };
 
 /// The flag that sets a library field in a command ("ior" is --ior; "fresnel" is --blend in
 /// render, --model in fresnel), or empty.
@@ -68,8 +68,11 @@ struct RenderJob {
     ReadLimits read; ///< for the model and the map, and every file they name
 };
 
-/// Adds the options shared by render and compare; compare sets its own blend and range.
-void add_render_options(CLI::App& cmd, RenderArgs& args, bool blend_and_range);
+/// Which command add_render_options serves: compare sets its own blend and range and writes a
+/// sheet; view has a window instead of an output file, and no threads or backend to choose.
+enum class OptionSet { Render, Compare, View };
+/// Adds the options shared by render, compare and view.
+void add_render_options(CLI::App& cmd, RenderArgs& args, OptionSet set);
 RenderJob parse_render_args(const RenderArgs& args);
 /// The default camera framing the scene, then the user's placement (checked).
 void place_camera(ValidSettings& settings, const RenderJob& job, const Scene& scene);
@@ -98,6 +101,13 @@ class Progress {
 
 
 int do_render(const RenderArgs& args);
+
+struct ViewArgs {
+    std::optional<std::string> frames;
+    std::optional<std::string> screenshot;
+    std::string spin = "0";
+};
+int do_view(const RenderArgs& args, const ViewArgs& view);
 int do_compare(const RenderArgs& args, const std::string& panels);
 int do_info(const std::string& path, bool json);
 

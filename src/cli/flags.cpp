@@ -63,6 +63,7 @@ std::string k_range() { return fmt::format("[0, {:g}]", fresnel::kMaxK); }
 std::string_view flag_for(Command command, std::string_view field) {
     switch (command) {
     case Command::Render:
+    case Command::View:
         if (field == "fresnel") return "--blend";
         return lookup(kRenderFlags, field);
     case Command::Compare:

@@ -6,6 +6,7 @@
 #include "glance/fresnel.h"
 #include "glance/gl.h"
 #include "glance/materials.h"
+#include "glance/note_panels.h"
 
 #include <fmt/core.h>
 #include <glm/glm.hpp>
@@ -25,17 +26,24 @@ void warn(bool quiet, const std::string& message) {
     if (!quiet) fmt::print(stderr, "glance: warning: {}\n", printable(message));
 }
 
-void add_render_options(CLI::App& cmd, RenderArgs& a, bool blend_and_range) {
+void add_render_options(CLI::App& cmd, RenderArgs& a, OptionSet set) {
+    const bool blend_and_range = set != OptionSet::Compare, image = set == OptionSet::Render;
     cmd.add_option("model", a.model, "Model: .obj, .gltf, .glb, or built-in sphere|torus|teapot")->capture_default_str();
     cmd.add_option("--env", a.env, "Environment map (.hdr .exr .pfm .png .jpg) or 'default'")->capture_default_str();
     if (blend_and_range)
         cmd.add_option("--env-range", a.env_range, "hdr (full range) or ldr (8-bit, the note's image c)")->capture_default_str();
     cmd.add_option("--env-rotate", a.env_rotate, "Turn the environment about +Y, degrees")->capture_default_str();
-    cmd.add_option("-o,--output", a.output, blend_and_range ? "Output image: .png .exr .hdr .pfm" : "Output sheet (.png)")
+    if (set != OptionSet::View)
+        cmd.add_option("-o,--output", a.output, image ? "Output image: .png .exr .hdr .pfm" : "Output sheet (.png)")->capture_default_str();
+    cmd.add_option("--size", a.size,
+                   set == OptionSet::Render    ? "Image size WIDTHxHEIGHT"
+                   : set == OptionSet::Compare ? "Size of each panel WIDTHxHEIGHT"
+                                               : "Initial framebuffer size WIDTHxHEIGHT, in pixels at any screen scale")
         ->capture_default_str();
-    cmd.add_option("--size", a.size, blend_and_range ? "Image size WIDTHxHEIGHT" : "Size of each panel WIDTHxHEIGHT")
+    cmd.add_option("--spp", a.spp,
+                   set == OptionSet::View ? "Stratified samples per pixel, one added per frame while the view is still"
+                                          : "Stratified samples per pixel (1 = pixel centre)")
         ->capture_default_str();
-    cmd.add_option("--spp", a.spp, "Stratified samples per pixel (1 = pixel centre)")->capture_default_str();
     cmd.add_option("--fov", a.fov, "Vertical field of view, degrees, in [0.01, 179]")->capture_default_str();
     cmd.add_option("--camera-pos", a.camera_pos,
                    "Camera position x,y,z (default: on +Z, framing the model); within 1e5 model radii of its centre");
@@ -49,17 +57,19 @@ void add_render_options(CLI::App& cmd, RenderArgs& a, bool blend_and_range) {
     cmd.add_option("--diffuse", a.diffuse, "Blinn-Phong kd r,g,b, each in [0, 1] (default 0.3,0.05,0.035)");
     cmd.add_option("--specular", a.specular, "Blinn-Phong ks r,g,b, each in [0, 1] (default 0.5,0.5,0.5)");
     cmd.add_option("--shininess", a.shininess, "Blinn-Phong exponent in [0, 1e6] (default 80)");
-    cmd.add_flag("--shadows", a.shadows, "Cast a shadow ray toward the light");
+    cmd.add_flag("--shadows", a.shadows, set == OptionSet::View ? "Shadows toward the light (a shadow map)" : "Cast a shadow ray toward the light");
     cmd.add_option("--background", a.background, "env | r,g,b (each in [0, 1e6]) | transparent")->capture_default_str();
     cmd.add_option("--exposure", a.exposure, "Exposure in stops, in [-64, 64] (all formats)")->capture_default_str();
     cmd.add_option("--tonemap", a.tonemap, "PNG tone map: none | reinhard | aces (default aces)");
-    cmd.add_option("--threads", a.threads, "Worker threads (0 = all cores)")->capture_default_str();
+    if (set != OptionSet::View) cmd.add_option("--threads", a.threads, "Worker threads (0 = all cores)")->capture_default_str();
     cmd.add_option("--max-side", a.max_side, "Refuse images (inputs and output) wider or taller than this")->capture_default_str();
     cmd.add_option("--max-pixels", a.max_pixels, "Refuse images (inputs and output) with more pixels than this")->capture_default_str();
     cmd.add_option("--max-file-mib", a.max_file_mib, "Refuse input files (the model, the map, a glTF's buffers) larger than this, MiB")
         ->capture_default_str();
     cmd.add_flag("-q,--quiet", a.quiet, "No progress or warnings on stderr");
-    if (blend_and_range) {
+    if (set == OptionSet::View)
+        cmd.add_flag("--timings", a.timings, "With --frames: print the frame times on stderr (JSON)");
+    if (image) {
         cmd.add_flag("--timings", a.timings, "Print the wall time of each stage on stderr (JSON)");
         cmd.add_flag("--trace-only", a.trace_only, "Trace the primary and shadow rays only, write nothing (benchmarks)");
         cmd.add_option("--backend", a.backend, "cpu (Embree) or gl (OpenGL 3.3, headless through EGL)")
@@ -219,17 +229,12 @@ glm::vec3 false_colour(float t) {
     return glm::mix(stops[i], stops[i + 1], t - float(i));
 }
 
-// The note's four panels, then the extras: any Fresnel model of the registry, F itself
+// The note's four panels (glance/note_panels.h), then the extras: any Fresnel model of the registry, F itself
 // (fresnel-aov) or |Schlick − exact| (diff).
 std::vector<Panel> panels_for(const std::string& extra, const Material& m) {
-    const std::string fresnel = m.conductor ? "Schlick" : fmt::format("Schlick, IOR {:g}", m.f0 ? fresnel::ior_from_f0(*m.f0) : m.ior);
     const FresnelChoice schlick{FresnelModel::Schlick};
-    std::vector<Panel> p = {
-        {"(a) constant 0.1", parse_fresnel_model("constant:0.1")},
-        {"(b) constant 0.5", parse_fresnel_model("constant:0.5")},
-        {"(c) " + fresnel + ", 8-bit map", schlick, true},
-        {"(d) " + fresnel + ", HDR map", schlick, false},
-    };
+    std::vector<Panel> p;
+    for (const NotePanel& n : note_panels(m)) p.push_back({n.label, n.fresnel, n.range == EnvRange::Ldr});
     for (const std::string& name : split_model_list(extra)) {
         if (name == "fresnel-aov") p.push_back({"F (Schlick) as an image", schlick, false, Aov::Fresnel});
         else if (name == "diff") p.push_back({"|Schlick - exact| x 10", schlick, false, Aov::SchlickError});

@@ -101,7 +101,16 @@ Environment::Environment(Image map, float rotate_deg, std::string name)
     stats_.replaced_texels = replaced;
     sh_ = detail::project_sh(map_, region.mask);
     light_ = region.light;
-    light_.direction = rotate_y(light_.direction, rotate_rad_);
+    light_map_direction_ = light_.direction;
+    light_.direction = rotate_y(light_map_direction_, rotate_rad_);
+}
+
+Environment Environment::rotated(float rotate_deg) const {
+    if (!std::isfinite(rotate_deg)) throw Error("env rotation", "must be a finite number of degrees");
+    Environment out = *this;
+    out.rotate_rad_ = radians(std::fmod(rotate_deg, 360.0f)); // as the constructor
+    out.light_.direction = rotate_y(light_map_direction_, out.rotate_rad_);
+    return out;
 }
 
 // The SH coefficients stay in map space; rotating the query is simpler than rotating them.

@@ -18,10 +18,11 @@ std::string_view shader(std::string_view name) {
 namespace {
 
 // The stage's files after version_330.glsl, one glShaderSource string each (docs/GLSL.md).
-GLuint compile(GLenum stage, const std::vector<std::string_view>& files) {
+GLuint compile(GLenum stage, const std::vector<std::string_view>& files, const std::string& defines) {
     std::vector<const GLchar*> strings;
     std::vector<GLint> lengths;
     std::vector<std::string_view> texts{shader("version_330.glsl")};
+    if (!defines.empty()) texts.push_back(defines);
     for (std::string_view f : files) texts.push_back(shader(f));
     for (std::string_view t : texts) {
         strings.push_back(t.data());
@@ -45,11 +46,12 @@ GLuint compile(GLenum stage, const std::vector<std::string_view>& files) {
 
 } // namespace
 
-Program::Program(const std::vector<std::string_view>& vertex, const std::vector<std::string_view>& fragment) {
-    const GLuint vs = compile(GL_VERTEX_SHADER, vertex);
+Program::Program(const std::vector<std::string_view>& vertex, const std::vector<std::string_view>& fragment,
+                 const std::string& defines) {
+    const GLuint vs = compile(GL_VERTEX_SHADER, vertex, defines);
     GLuint fs = 0;
     try {
-        fs = compile(GL_FRAGMENT_SHADER, fragment);
+        fs = compile(GL_FRAGMENT_SHADER, fragment, defines);
     } catch (...) {
         glDeleteShader(vs);
         throw;

@@ -19,10 +19,12 @@ namespace glance::gl_detail {
 /// The text of a built-in shader (a file of shaders/); throws glance::Error if there is none.
 std::string_view shader(std::string_view name);
 
-/// A linked program of built-in shaders: each stage is version_330.glsl, then the named files.
+/// A linked program of built-in shaders: each stage is version_330.glsl, then defines (lines of
+/// "#define NAME VALUE", the compile-time choices of docs/GL.md), then the named files.
 class Program {
   public:
-    Program(const std::vector<std::string_view>& vertex, const std::vector<std::string_view>& fragment);
+    Program(const std::vector<std::string_view>& vertex, const std::vector<std::string_view>& fragment,
+            const std::string& defines = {});
     ~Program() { glDeleteProgram(id_); }
     Program(const Program&) = delete;
     Program& operator=(const Program&) = delete;

@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -143,13 +144,24 @@ void draw_spheres(const Program& p, const std::vector<Sphere>& spheres, GLuint e
 }
 
 
+// The compile-time choices of a pass (docs/GL.md): the blend's model and surface kind
+// (fresnel.glsl's specialised()), the output variable and shadows (render.glsl).
+std::string surface_defines(const ShadingInputs& shading, const Look& look) {
+    const FresnelParams& f = shading.fresnel;
+    const int aov = look.aov == Aov::Fresnel ? 1 : look.aov == Aov::SchlickError ? 2 : 0;
+    return "#define GLANCE_FRESNEL_MODEL " + std::to_string(int(f.model)) + "\n#define GLANCE_FRESNEL_CONDUCTOR " +
+           std::to_string(f.surface.conductor ? 1 : 0) + "\n#define GLANCE_FRESNEL_F0_GIVEN " +
+           std::to_string(f.surface.f0_given ? 1 : 0) + "\n#define GLANCE_AOV " + std::to_string(aov) +
+           "\n#define GLANCE_SHADOWS " + std::to_string(look.shadows ? 1 : 0) + "\n";
+}
+
 } // namespace
 
 struct GlRenderer::Impl {
     // The programs: surfaces, background, accumulation, presentation; the shadow map's on demand.
-    Program mesh{{"render_mesh.vert"}, surface("render_mesh.frag")};
-    Program sphere{{"render_fullscreen.vert"}, surface("render_sphere.frag")};
-    Program background{{"render_fullscreen.vert"}, surface("render_background.frag")};
+    // The surface and background programs, one per combination of compile-time choices
+    // (surface_defines), compiled when first drawn.
+    std::map<std::string, std::unique_ptr<Program>> meshes_by_defines, spheres_by_defines, backgrounds_by_defines;
     Program accumulate{{"render_fullscreen.vert"}, {"render_accumulate.frag"}};
     Program present{{"render_fullscreen.vert"}, {"tonemap.glsl", "present.frag"}};
     std::unique_ptr<Program> shadow_mesh, shadow_sphere;
@@ -176,6 +188,13 @@ struct GlRenderer::Impl {
     int width = 0, height = 0;
     int passes = 0;
     bool transparent = false;
+
+    const Program& variant(std::map<std::string, std::unique_ptr<Program>>& cache, std::string_view vertex,
+                           std::string_view fragment, const std::string& defines) {
+        std::unique_ptr<Program>& p = cache[defines];
+        if (!p) p = std::make_unique<Program>(std::vector<std::string_view>{vertex}, surface(fragment), defines);
+        return *p;
+    }
 
     Impl() {
         GLint max_renderbuffer = 0, max_viewport[2] = {0, 0};
@@ -309,6 +328,11 @@ void GlRenderer::render_pass(const ValidSettings& valid, int k) {
     const int background = s.look.aov != Aov::Shaded || r.transparent              ? 2
                            : film.background.kind == Background::Kind::Colour ? 1
                                                                               : 0;
+    const std::string defines = surface_defines(shading, s.look);
+    const Program& mesh = r.variant(r.meshes_by_defines, "render_mesh.vert", "render_mesh.frag", defines);
+    const Program& sphere = r.variant(r.spheres_by_defines, "render_fullscreen.vert", "render_sphere.frag", defines);
+    const Program& background_program = r.variant(r.backgrounds_by_defines, "render_fullscreen.vert", "render_background.frag",
+                                                  "#define GLANCE_BACKGROUND " + std::to_string(background) + "\n");
     const glm::vec2 jitter = sample_offsets(film.spp)[std::size_t(k)];
     const glm::mat4 vp = view_projection(cam, r.bounds, film.width, film.height, jitter);
     const auto set_common = [&](const Program& p) {
@@ -316,7 +340,6 @@ void GlRenderer::render_pass(const ValidSettings& valid, int k) {
         p.set("u_shading", shading);
         p.set("u_schlick", schlick);
         p.set("u_exact", exact);
-        p.set("u_aov", s.look.aov == Aov::Fresnel ? 1 : s.look.aov == Aov::SchlickError ? 2 : 0);
         p.set("u_env", 0);
         p.set("u_camera_position", cam.origin);
         p.set("u_camera_u", cam.u);
@@ -327,7 +350,6 @@ void GlRenderer::render_pass(const ValidSettings& valid, int k) {
         p.set("u_film", glm::vec2(float(film.width), float(film.height)));
         p.set("u_jitter", jitter);
         p.set("u_view_projection", vp);
-        p.set("u_shadows", s.look.shadows ? 1 : 0);
         p.set("u_shadow_map", 1);
         p.set("u_light_matrix", light.matrix);
         p.set("u_shadow_texel", light.texel);
@@ -343,13 +365,16 @@ void GlRenderer::render_pass(const ValidSettings& valid, int k) {
     glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
     glClearDepth(1.0);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    set_common(r.mesh);
-    for (const auto& m : r.meshes) m->draw();
-    set_common(r.sphere);
-    draw_spheres(r.sphere, r.spheres, r.empty_vao.id);
-    set_common(r.background);
-    r.background.set("u_background", background);
-    r.background.set("u_background_colour", film.background.colour);
+    if (!r.meshes.empty()) {
+        set_common(mesh);
+        for (const auto& m : r.meshes) m->draw();
+    }
+    if (!r.spheres.empty()) {
+        set_common(sphere);
+        draw_spheres(sphere, r.spheres, r.empty_vao.id);
+    }
+    set_common(background_program);
+    background_program.set("u_background_colour", film.background.colour);
     glDepthFunc(GL_LEQUAL);
     glDepthMask(GL_FALSE);
     glBindVertexArray(r.empty_vao.id);

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <set>
 
@@ -83,6 +84,23 @@ TEST(EnvLookup, RotationTurnsTheMapAboutY) {
     // Turning by +90° about +Y carries what was toward +X to −Z.
     expect_vec_near(turned.radiance({0, 0, -1}), plain.radiance({1, 0, 0}), 2e-3f);
     expect_vec_near(turned.radiance({1, 0, 0}), plain.radiance({0, 0, 1}), 2e-3f);
+}
+
+TEST(EnvLookup, RotatedEqualsConstructingTurned) {
+    const glm::vec3 sun = glm::normalize(glm::vec3(-0.3f, 0.5f, 0.8f));
+    const Image img = map_of(256, 128, [&](glm::vec3 d) { return glm::vec3(glm::dot(d, sun) > 0.999f ? 500.0f : 0.5f + 0.4f * d.x); });
+    const Environment plain(img, 10.0f);
+    for (const float deg : {0.0f, 37.5f, -200.0f, 725.0f}) {
+        const Environment fresh(img, deg), turned = plain.rotated(deg);
+        EXPECT_EQ(turned.rotation(), fresh.rotation()) << deg;
+        EXPECT_EQ(turned.light().direction, fresh.light().direction) << deg; // bit for bit
+        EXPECT_EQ(turned.light().irradiance, fresh.light().irradiance) << deg;
+        for (const glm::vec3 d : {glm::vec3(1, 0, 0), glm::vec3(0.3f, 0.6f, -0.74f)}) {
+            EXPECT_EQ(turned.radiance(d), fresh.radiance(d)) << deg;
+            EXPECT_EQ(turned.ambient_irradiance(d), fresh.ambient_irradiance(d)) << deg;
+        }
+    }
+    EXPECT_THROW((void)plain.rotated(std::numeric_limits<float>::infinity()), glance::Error);
 }
 
 TEST(EnvLight, FindsTheDiskNotTheHotPixel) {

@@ -1,0 +1,47 @@
+// glance view: the options of render, checked and loaded as render does, then the window of
+// src/view (docs/VIEWER.md).
+#include "commands.h"
+
+#include "view/viewer.h"
+
+#include <cmath>
+
+namespace glance::cli {
+
+int do_view(const RenderArgs& a, const ViewArgs& v) {
+    const RenderJob job = parse_render_args(a);
+    ValidSettings settings(job.settings); // every setting but the camera's placement, before any file is read
+    int frames = 0;
+    if (v.frames) frames = parse_int(*v.frames, "--frames", 1, 1000000);
+    const float spin = parse_number(v.spin, "--spin");
+    if (!(std::abs(spin) <= 360.0f)) throw Error("--spin: must be in [-360, 360] degrees per frame");
+    if (v.screenshot) {
+        if (format_from_path(*v.screenshot) == ImageFormat::Pfm && job.settings.film.background.kind == Background::Kind::Transparent)
+            throw Error(*v.screenshot + ": PFM has no alpha channel; write .exr or .png for --background transparent");
+        check_writable(*v.screenshot);
+        check_not_an_input(*v.screenshot, {a.model, a.env});
+    } else if (frames > 0) {
+        throw Error("--frames: give --screenshot FILE too, for the image it writes");
+    }
+    Scene scene = load_scene(a.model, job.read);
+    Environment env = load_environment(a.env, EnvRange::Hdr, job.env_rotate, job.settings.film.limits, job.read);
+    report_loading(a, scene, env);
+    place_camera(settings, job, scene); // as render places it: --frames N --screenshot is render's view
+    view::ViewJob view{.scene = std::move(scene),
+                       .model_name = a.model,
+                       .env = std::move(env),
+                       .env_name = a.env,
+                       .range = job.range,
+                       .env_rotate = job.env_rotate,
+                       .settings = settings.get(),
+                       .output = job.output,
+                       .read = job.read,
+                       .frames = frames,
+                       .screenshot = v.screenshot.value_or(""),
+                       .spin = spin,
+                       .timings = a.timings,
+                       .quiet = a.quiet};
+    return view::run(std::move(view));
+}
+
+} // namespace glance::cli

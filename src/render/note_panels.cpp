@@ -1,0 +1,20 @@
+// The note's four panels (glance/note_panels.h).
+#include "glance/note_panels.h"
+
+#include "glance/fresnel.h"
+
+#include <fmt/core.h>
+
+namespace glance {
+
+std::array<NotePanel, 4> note_panels(const Material& m) {
+    const std::string schlick = m.conductor ? "Schlick" : fmt::format("Schlick, IOR {:g}", m.f0 ? fresnel::ior_from_f0(*m.f0) : m.ior);
+    return {{
+        {"(a) constant 0.1", parse_fresnel_model("constant:0.1"), EnvRange::Hdr},
+        {"(b) constant 0.5", parse_fresnel_model("constant:0.5"), EnvRange::Hdr},
+        {"(c) " + schlick + ", 8-bit map", {FresnelModel::Schlick}, EnvRange::Ldr},
+        {"(d) " + schlick + ", HDR map", {FresnelModel::Schlick}, EnvRange::Hdr},
+    }};
+}
+
+} // namespace glance

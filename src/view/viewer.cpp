@@ -1,0 +1,593 @@
+// `glance view`: a GLFW window drawn by GlRenderer, an orbit camera, the note's panels on keys
+// 1–4, a Dear ImGui panel of every look parameter, files dropped on the window, screenshots
+// through the image writers (docs/VIEWER.md).
+//
+// Each frame: events; the panel (which may change the look); one sample pass of the view added
+// to the renderer's sum (a change starts the sum again, so a still view converges to --spp
+// samples and then costs only the presentation); the sum presented as a PNG would show it; the
+// panel drawn over it. A still, converged view waits for events instead of spinning.
+#include "view/viewer.h"
+
+#include "glance/angles.h"
+#include "glance/error.h"
+#include "glance/fresnel.h"
+#include "glance/gl.h"
+#include "glance/materials.h"
+#include "glance/note_panels.h"
+#include "view/orbit.h"
+
+#include <epoxy/gl.h>
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
+#include <fmt/core.h>
+#include <imgui.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <numeric>
+#include <utility>
+#include <vector>
+
+namespace glance::view {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+std::string glfw_error_text() {
+    const char* text = nullptr;
+    const int code = glfwGetError(&text);
+    return code == GLFW_NO_ERROR ? std::string("no reason given") : std::string(text ? text : "unknown error");
+}
+
+bool is_map_file(const std::string& ext) {
+    return ext == ".hdr" || ext == ".exr" || ext == ".pfm" || ext == ".png" || ext == ".jpg" || ext == ".jpeg";
+}
+bool is_model_file(const std::string& ext) { return ext == ".obj" || ext == ".gltf" || ext == ".glb"; }
+
+// GLFW's library state: initialised for the window's lifetime.
+struct GlfwLibrary {
+    GlfwLibrary() {
+        if (!glfwInit())
+            throw Error("view: no window can be opened (" + glfw_error_text() +
+                        "); glance view needs a display (DISPLAY or WAYLAND_DISPLAY): use glance render --backend gl headless");
+    }
+    ~GlfwLibrary() { glfwTerminate(); }
+    GlfwLibrary(const GlfwLibrary&) = delete;
+    GlfwLibrary& operator=(const GlfwLibrary&) = delete;
+};
+
+class Viewer {
+  public:
+    explicit Viewer(ViewJob job);
+    ~Viewer();
+    Viewer(const Viewer&) = delete;
+    Viewer& operator=(const Viewer&) = delete;
+    int run();
+
+  private:
+    // Input, from GLFW's callbacks (installed before ImGui's, which chains to them).
+    static Viewer& of(GLFWwindow* w) { return *static_cast<Viewer*>(glfwGetWindowUserPointer(w)); }
+    void on_key(int key, int mods);
+    void on_cursor(double x, double y);
+    void on_button(int button, int action);
+    void on_scroll(double dy);
+    void on_drop(int count, const char** paths);
+
+    void size_framebuffer(int width, int height);
+    void load_dropped(const std::string& path);
+    void set_panel(int index);
+    void frame_model();
+    void camera_changed();
+    void look_changed();
+    void environment_changed(bool map_changed);
+    void screenshot(const std::string& path);
+    void report(const std::string& message, bool error);
+    void draw_panel();
+    bool render_frame(int width, int height); ///< true if it rendered a sample pass
+
+    ViewJob job_;
+    GlfwLibrary glfw_;
+    GLFWwindow* window_ = nullptr;
+    std::unique_ptr<GlRenderer> renderer_;
+
+    // What the view shows: the settings (film size = the framebuffer), the maps, the camera.
+    RenderSettings settings_;
+    std::optional<ValidSettings> valid_; ///< settings_ as last accepted
+    WriteOptions output_;
+    Environment hdr_;                 ///< as loaded (turned by the initial rotation)
+    std::optional<Environment> ldr_;  ///< its 8-bit version, made when first needed
+    Environment current_;             ///< what the renderer draws: hdr_ or ldr_, turned by rotate_
+    EnvRange range_;
+    float rotate_ = 0.0f, initial_rotate_ = 0.0f;
+    Camera initial_camera_;
+    Orbit orbit_;
+    bool orbit_used_ = false; ///< false: the camera is exactly the one given (as render places it)
+    bool restart_ = true;     ///< the next pass is pass 0
+
+    // The panel's own state for what RenderSettings holds in other forms.
+    int surface_mode_ = 0; ///< 0 IOR, 1 F0, 2 named material
+    int material_index_ = 0;
+    int background_mode_ = 0; ///< 0 environment, 1 colour, 2 transparent
+    bool show_panel_ = true;
+    std::string message_;
+    bool message_is_error_ = false;
+
+    // Input state.
+    double last_x_ = 0.0, last_y_ = 0.0;
+    bool turning_ = false, panning_ = false;
+    std::vector<std::string> dropped_;
+
+    // Frame times.
+    double frame_ms_ = 0.0; ///< smoothed, for the panel
+    std::vector<double> frame_times_;
+    int screenshot_count_ = 0;
+};
+
+Viewer::Viewer(ViewJob job)
+    : job_(std::move(job)), settings_(job_.settings), output_(job_.output), hdr_(job_.env),
+      current_(job_.range == EnvRange::Ldr ? hdr_.to_ldr() : hdr_), range_(job_.range), rotate_(job_.env_rotate),
+      initial_rotate_(job_.env_rotate), initial_camera_(job_.settings.camera), orbit_(orbit_of(job_.settings.camera)) {
+    if (range_ == EnvRange::Ldr) ldr_ = current_;
+    if (settings_.look.material.conductor) surface_mode_ = 2;
+    else if (settings_.look.material.f0) surface_mode_ = 1;
+    if (surface_mode_ == 2) { // which named metal: the one whose index the material holds
+        const auto all = optical_materials();
+        for (std::size_t i = 0; i < all.size(); ++i)
+            if (all[i].conductor && all[i].eta == settings_.look.material.conductor->eta) material_index_ = int(i);
+    }
+    background_mode_ = int(settings_.film.background.kind);
+
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+    glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+    glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+    glfwWindowHint(GLFW_SCALE_TO_MONITOR, GLFW_FALSE);
+    glfwWindowHint(GLFW_COCOA_RETINA_FRAMEBUFFER, GLFW_TRUE);
+    const std::string title = "glance view - " + printable(job_.model_name) + " under " + printable(job_.env_name);
+    window_ = glfwCreateWindow(settings_.film.width, settings_.film.height, title.c_str(), nullptr, nullptr);
+    if (!window_)
+        throw Error("view: no OpenGL 3.3 core window (" + glfw_error_text() + "); install libgl1-mesa-dri, or use glance render --backend gl");
+    glfwMakeContextCurrent(window_);
+    glfwSwapInterval(job_.frames > 0 ? 0 : 1); // scripts and benchmarks run unthrottled
+    size_framebuffer(settings_.film.width, settings_.film.height);
+
+    glfwSetWindowUserPointer(window_, this);
+    glfwSetKeyCallback(window_, [](GLFWwindow* w, int key, int, int action, int mods) {
+        if (action == GLFW_PRESS && !ImGui::GetIO().WantCaptureKeyboard) of(w).on_key(key, mods);
+    });
+    glfwSetCursorPosCallback(window_, [](GLFWwindow* w, double x, double y) { of(w).on_cursor(x, y); });
+    glfwSetMouseButtonCallback(window_, [](GLFWwindow* w, int button, int action, int) { of(w).on_button(button, action); });
+    glfwSetScrollCallback(window_, [](GLFWwindow* w, double, double dy) {
+        if (!ImGui::GetIO().WantCaptureMouse) of(w).on_scroll(dy);
+    });
+    glfwSetDropCallback(window_, [](GLFWwindow* w, int count, const char** paths) { of(w).on_drop(count, paths); });
+
+    IMGUI_CHECKVERSION();
+    ImGui::CreateContext();
+    ImGuiIO& io = ImGui::GetIO();
+    io.IniFilename = nullptr; // no imgui.ini in the user's folder
+    float xscale = 1.0f, yscale = 1.0f;
+    glfwGetWindowContentScale(window_, &xscale, &yscale);
+    if (xscale > 1.0f) { // X11 and Windows at a high DPI: window coordinates are pixels
+        ImGui::GetStyle().ScaleAllSizes(xscale);
+        io.FontGlobalScale = xscale;
+    }
+    ImGui_ImplGlfw_InitForOpenGL(window_, true);
+    ImGui_ImplOpenGL3_Init("#version 330 core");
+
+    renderer_ = std::make_unique<GlRenderer>(job_.scene, current_);
+    look_changed();
+}
+
+Viewer::~Viewer() {
+    renderer_.reset(); // while its context is current
+    ImGui_ImplOpenGL3_Shutdown();
+    ImGui_ImplGlfw_Shutdown();
+    ImGui::DestroyContext();
+    glfwDestroyWindow(window_);
+}
+
+// --size is the framebuffer's size in pixels: where the window system scales windows (HiDPI),
+// the window is resized so that its framebuffer has that size.
+void Viewer::size_framebuffer(int width, int height) {
+    int fw = 0, fh = 0;
+    glfwGetFramebufferSize(window_, &fw, &fh);
+    if ((fw == width && fh == height) || fw <= 0 || fh <= 0) return;
+    int ww = 0, wh = 0;
+    glfwGetWindowSize(window_, &ww, &wh);
+    glfwSetWindowSize(window_, std::max(1, int(std::lround(double(width) * ww / fw))),
+                      std::max(1, int(std::lround(double(height) * wh / fh))));
+}
+
+void Viewer::report(const std::string& message, bool error) {
+    message_ = printable(message);
+    message_is_error_ = error;
+    if (!job_.quiet) std::fprintf(stderr, "glance view: %s\n", message_.c_str());
+}
+
+// ---- Input ------------------------------------------------------------------------------------
+
+void Viewer::on_key(int key, int mods) {
+    (void)mods;
+    switch (key) {
+    case GLFW_KEY_1: case GLFW_KEY_2: case GLFW_KEY_3: case GLFW_KEY_4: set_panel(key - GLFW_KEY_1); break;
+    case GLFW_KEY_F: frame_model(); break;
+    case GLFW_KEY_R:
+        orbit_ = orbit_of(initial_camera_);
+        orbit_used_ = false;
+        settings_.camera = initial_camera_;
+        camera_changed();
+        break;
+    case GLFW_KEY_S: case GLFW_KEY_F12: screenshot(""); break;
+    case GLFW_KEY_H: show_panel_ = !show_panel_; break;
+    case GLFW_KEY_ESCAPE: case GLFW_KEY_Q: glfwSetWindowShouldClose(window_, GLFW_TRUE); break;
+    default: break;
+    }
+}
+
+void Viewer::on_button(int button, int action) {
+    const bool press = action == GLFW_PRESS;
+    if (press && ImGui::GetIO().WantCaptureMouse) return;
+    glfwGetCursorPos(window_, &last_x_, &last_y_);
+    const bool shift = glfwGetKey(window_, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS || glfwGetKey(window_, GLFW_KEY_RIGHT_SHIFT) == GLFW_PRESS;
+    if (button == GLFW_MOUSE_BUTTON_LEFT && !shift) turning_ = press;
+    else if (button == GLFW_MOUSE_BUTTON_RIGHT || button == GLFW_MOUSE_BUTTON_MIDDLE || button == GLFW_MOUSE_BUTTON_LEFT) panning_ = press;
+}
+
+void Viewer::on_cursor(double x, double y) {
+    const double dx = x - last_x_, dy = y - last_y_;
+    last_x_ = x;
+    last_y_ = y;
+    if (!turning_ && !panning_) return;
+    if (turning_) turn(orbit_, dx, dy);
+    if (panning_) {
+        int ww = 0, wh = 0;
+        glfwGetWindowSize(window_, &ww, &wh);
+        pan(orbit_, dx, dy, wh, std::tan(radians(0.5f * settings_.camera.fov_deg)));
+    }
+    orbit_used_ = true;
+    camera_changed();
+}
+
+void Viewer::on_scroll(double dy) {
+    zoom(orbit_, dy, std::max(job_.scene.bounds().radius(), 1e-6f));
+    orbit_used_ = true;
+    camera_changed();
+}
+
+void Viewer::on_drop(int count, const char** paths) {
+    for (int i = 0; i < count; ++i) dropped_.emplace_back(paths[i]);
+}
+
+// ---- Changes ----------------------------------------------------------------------------------
+
+// The note's panels exactly as glance compare makes them (glance/note_panels.h): the blend and
+// the map's range; everything else stays.
+void Viewer::set_panel(int index) {
+    const NotePanel panel = note_panels(settings_.look.material)[std::size_t(index)];
+    settings_.look.fresnel = panel.fresnel;
+    if (panel.range != range_) {
+        range_ = panel.range;
+        environment_changed(true);
+    }
+    look_changed();
+    report(panel.label, false);
+}
+
+void Viewer::frame_model() {
+    const Camera framed = frame_bounds(job_.scene.bounds(), settings_.camera.fov_deg,
+                                       float(settings_.film.width) / float(std::max(settings_.film.height, 1)));
+    Camera c = settings_.camera;
+    c.position = framed.position;
+    c.look_at = framed.look_at;
+    orbit_ = orbit_of(c);
+    orbit_used_ = false;
+    settings_.camera = c;
+    camera_changed();
+}
+
+void Viewer::camera_changed() {
+    if (orbit_used_) settings_.camera = camera_of(orbit_, settings_.camera);
+    look_changed();
+}
+
+// Every change of settings_ comes here: validated as render validates them; a refused change
+// is reported and undone.
+void Viewer::look_changed() {
+    try {
+        ValidSettings v(settings_);
+        (void)resolve_shading(settings_.look, current_); // e.g. a blend that does not apply to the material
+        valid_.emplace(std::move(v));
+        restart_ = true;
+    } catch (const Error& e) {
+        report(e.what(), true);
+        if (valid_) settings_ = valid_->get();
+    }
+}
+
+void Viewer::environment_changed(bool map_changed) {
+    if (range_ == EnvRange::Ldr && !ldr_) ldr_ = hdr_.to_ldr();
+    const Environment& base = range_ == EnvRange::Ldr ? *ldr_ : hdr_;
+    current_ = rotate_ == initial_rotate_ ? base : base.rotated(rotate_);
+    renderer_->set_environment(current_, map_changed);
+    restart_ = true;
+}
+
+void Viewer::load_dropped(const std::string& path) {
+    const std::string ext = lower_extension(path);
+    try {
+        if (is_model_file(ext)) {
+            Scene scene = load_scene(path, job_.read);
+            if (scene.bounds().radius() <= 0.0f && scene.spheres.empty()) throw Error(path + ": the model has no triangles");
+            renderer_->set_scene(scene);
+            job_.scene = std::move(scene);
+            job_.model_name = path;
+            frame_model();
+            report("loaded " + path, false);
+        } else if (is_map_file(ext)) {
+            Environment env = load_environment(path, EnvRange::Hdr, 0.0f, settings_.film.limits, job_.read);
+            hdr_ = std::move(env);
+            ldr_.reset();
+            initial_rotate_ = 0.0f;
+            job_.env_name = path;
+            environment_changed(true);
+            look_changed();
+            report("loaded " + path, false);
+        } else {
+            throw Error(path + ": not a model (.obj .gltf .glb) or an environment map (.hdr .exr .pfm .png .jpg)");
+        }
+        glfwSetWindowTitle(window_, ("glance view - " + printable(job_.model_name) + " under " + printable(job_.env_name)).c_str());
+    } catch (const std::exception& e) {
+        // The view goes on with what it had; the renderer still holds the old scene or map.
+        report(e.what(), true);
+    }
+}
+
+void Viewer::screenshot(const std::string& given) {
+    std::string path = given.empty() ? job_.screenshot : given;
+    if (path.empty()) { // glance-view-1.png, -2, ... : never overwrites
+        do path = fmt::format("glance-view-{}.png", ++screenshot_count_);
+        while (std::filesystem::exists(path));
+    }
+    try {
+        if (renderer_->passes() == 0) throw Error(path + ": nothing rendered yet");
+        write_image(path, renderer_->resolve(), output_);
+        report(fmt::format("wrote {} ({}x{}, {} samples)", path, settings_.film.width, settings_.film.height, renderer_->passes()),
+               false);
+    } catch (const std::exception& e) {
+        report(e.what(), true);
+    }
+}
+
+// ---- The panel --------------------------------------------------------------------------------
+
+void Viewer::draw_panel() {
+    if (!show_panel_) return;
+    ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowBgAlpha(0.85f);
+    ImGui::Begin("glance", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
+    ImGui::PushItemWidth(ImGui::GetFontSize() * 11.0f);
+    ImGui::Text("%.2f ms/frame (%.1f fps), %d/%d samples", frame_ms_, frame_ms_ > 0.0 ? 1000.0 / frame_ms_ : 0.0,
+                renderer_->passes(), settings_.film.spp);
+    ImGui::TextDisabled("%dx%d  %s", settings_.film.width, settings_.film.height, renderer_->renderer_name().c_str());
+    if (!message_.empty())
+        ImGui::TextColored(message_is_error_ ? ImVec4(1.0f, 0.45f, 0.4f, 1.0f) : ImVec4(0.6f, 0.9f, 0.6f, 1.0f), "%s",
+                           message_.c_str());
+
+    bool look = false, env = false, map = false;
+    Look& l = settings_.look;
+    Material& m = l.material;
+    // The note's panels.
+    const auto panels = note_panels(m);
+    for (int i = 0; i < 4; ++i) {
+        if (i > 0) ImGui::SameLine();
+        if (ImGui::Button(panels[std::size_t(i)].label.substr(0, 3).c_str())) set_panel(i);
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s (key %d)", panels[std::size_t(i)].label.c_str(), i + 1);
+    }
+
+    if (ImGui::CollapsingHeader("Blend", ImGuiTreeNodeFlags_DefaultOpen)) {
+        const ModelInfo& info = model_info(l.fresnel.model);
+        if (ImGui::BeginCombo("Fresnel", std::string(info.label).c_str())) {
+            for (const ModelInfo& mi : fresnel_models()) {
+                if (!applies_to(mi.id, m.conductor.has_value())) continue;
+                if (ImGui::Selectable(std::string(mi.label).c_str(), mi.id == l.fresnel.model)) {
+                    l.fresnel = FresnelChoice{mi.id};
+                    if (mi.parameter.required) l.fresnel = {mi.id, 1, {0.5, 0.5, 0.5}};
+                    look = true;
+                }
+                if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", std::string(mi.summary).c_str());
+            }
+            ImGui::EndCombo();
+        }
+        const ModelInfo& now = model_info(l.fresnel.model);
+        if (now.has_parameter()) {
+            bool given = l.fresnel.given > 0;
+            if (!now.parameter.required && ImGui::Checkbox(("set " + std::string(now.parameter.name)).c_str(), &given)) {
+                l.fresnel.given = given ? 1 : 0;
+                l.fresnel.values.fill(std::clamp(1.0, now.parameter.lo, now.parameter.hi));
+                look = true;
+            }
+            if (l.fresnel.given > 0) {
+                float v = float(l.fresnel.values[0]);
+                const float lo = float(now.parameter.lo), hi = float(std::min(now.parameter.hi, 10.0));
+                if (ImGui::SliderFloat(std::string(now.parameter.name).c_str(), &v, lo, hi)) {
+                    l.fresnel.given = 1;
+                    l.fresnel.values.fill(double(v));
+                    look = true;
+                }
+            }
+        }
+        const char* outputs[] = {"shaded", "F", "|Schlick - exact|"};
+        int aov = int(l.aov);
+        if (ImGui::Combo("output", &aov, outputs, 3)) {
+            l.aov = Aov(aov);
+            look = true;
+        }
+    }
+
+    if (ImGui::CollapsingHeader("Surface")) {
+        const char* modes[] = {"IOR", "F0", "named material"};
+        if (ImGui::Combo("index from", &surface_mode_, modes, 3)) {
+            if (surface_mode_ == 0) { m.f0.reset(); m.conductor.reset(); }
+            if (surface_mode_ == 1) { m.f0 = fresnel::f0_from_ior(m.ior); m.conductor.reset(); }
+            if (surface_mode_ == 2) apply_named_material(m, optical_materials()[std::size_t(material_index_)].name);
+            look = true;
+        }
+        if (surface_mode_ == 0) look |= ImGui::DragFloat("IOR (eta)", &m.ior, 0.005f, 0.01f, 100.0f, "%.3f", ImGuiSliderFlags_Logarithmic);
+        if (surface_mode_ == 1) {
+            float f0 = m.f0.value_or(0.04f);
+            if (ImGui::SliderFloat("F0", &f0, 0.0f, 1.0f)) {
+                m.f0 = f0;
+                look = true;
+            }
+        }
+        if (surface_mode_ == 2) {
+            const auto all = optical_materials();
+            if (ImGui::BeginCombo("material", std::string(all[std::size_t(material_index_)].name).c_str())) {
+                for (std::size_t i = 0; i < all.size(); ++i)
+                    if (ImGui::Selectable(std::string(all[i].name).c_str(), int(i) == material_index_)) {
+                        material_index_ = int(i);
+                        apply_named_material(m, all[i].name);
+                        if (!applies_to(l.fresnel.model, m.conductor.has_value())) l.fresnel = FresnelChoice{FresnelModel::Schlick};
+                        look = true;
+                    }
+                ImGui::EndCombo();
+            }
+        }
+        look |= ImGui::ColorEdit3("kd (diffuse)", &m.diffuse.x);
+        look |= ImGui::ColorEdit3("ks (specular)", &m.specular.x);
+        look |= ImGui::SliderFloat("shininess", &m.shininess, 1.0f, 10000.0f, "%.1f", ImGuiSliderFlags_Logarithmic);
+    }
+
+    if (ImGui::CollapsingHeader("Environment and image")) {
+        int range = int(range_);
+        if (ImGui::RadioButton("HDR map", &range, 0)) map = true;
+        ImGui::SameLine();
+        if (ImGui::RadioButton("8-bit map (image c)", &range, 1)) map = true;
+        range_ = EnvRange(range);
+        env |= ImGui::SliderFloat("rotation", &rotate_, -180.0f, 180.0f, "%.1f deg");
+        ImGui::SliderFloat("exposure", &output_.exposure, -10.0f, 10.0f, "%.2f stops");
+        const char* tones[] = {"none", "Reinhard", "ACES"};
+        int tone = int(output_.tone_map);
+        if (ImGui::Combo("tone map", &tone, tones, 3)) output_.tone_map = ToneMap(tone);
+        const char* backgrounds[] = {"environment", "colour", "transparent"};
+        if (ImGui::Combo("background", &background_mode_, backgrounds, 3)) {
+            settings_.film.background.kind = Background::Kind(background_mode_);
+            look = true;
+        }
+        if (background_mode_ == 1) look |= ImGui::ColorEdit3("colour", &settings_.film.background.colour.x, ImGuiColorEditFlags_Float);
+        look |= ImGui::Checkbox("shadows (shadow map)", &l.shadows);
+        look |= ImGui::SliderInt("samples per pixel", &settings_.film.spp, 1, 64);
+        if (ImGui::SliderFloat("field of view", &settings_.camera.fov_deg, 5.0f, 120.0f, "%.1f deg")) look = true;
+    }
+
+    if (ImGui::CollapsingHeader("Camera and files")) {
+        const Camera& c = settings_.camera;
+        ImGui::Text("--camera-pos %g,%g,%g", c.position.x, c.position.y, c.position.z);
+        ImGui::Text("--look-at %g,%g,%g", c.look_at.x, c.look_at.y, c.look_at.z);
+        ImGui::TextDisabled("model: %s", printable(job_.model_name).c_str());
+        ImGui::TextDisabled("map: %s", printable(job_.env_name).c_str());
+        if (ImGui::Button("screenshot (S)")) screenshot("");
+        ImGui::TextDisabled("drag: orbit, right/shift-drag: pan, scroll: zoom, F frame, R reset,\n"
+                            "1-4 the note's panels, S screenshot, H hide this, Esc quit; drop files here");
+    }
+    ImGui::PopItemWidth();
+    ImGui::End();
+    if (map) environment_changed(true);
+    else if (env) environment_changed(false);
+    if (look || env || map) look_changed();
+}
+
+// ---- The loop ---------------------------------------------------------------------------------
+
+bool Viewer::render_frame(int width, int height) {
+    if (settings_.film.width != width || settings_.film.height != height) {
+        settings_.film.width = width;
+        settings_.film.height = height;
+        look_changed();
+    }
+    const bool pass = valid_ && (restart_ || renderer_->passes() < valid_->get().film.spp);
+    if (pass) {
+        try {
+            renderer_->render_pass(*valid_, restart_ ? 0 : renderer_->passes());
+        } catch (const Error& e) {
+            report(e.what(), true);
+        }
+        restart_ = false;
+    }
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glViewport(0, 0, width, height);
+    glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    renderer_->present(output_, 0, 0, width, height);
+    return pass;
+}
+
+int Viewer::run() {
+    int frame = 0;
+    while (!glfwWindowShouldClose(window_)) {
+        const bool still = !restart_ && valid_ && renderer_->passes() >= valid_->get().film.spp;
+        if (job_.frames == 0 && still && job_.spin == 0.0f && dropped_.empty()) glfwWaitEventsTimeout(0.5);
+        else glfwPollEvents();
+        for (const std::string& path : std::exchange(dropped_, {})) load_dropped(path);
+        int width = 0, height = 0;
+        glfwGetFramebufferSize(window_, &width, &height);
+        if (width <= 0 || height <= 0) continue; // minimised
+        if (job_.spin != 0.0f) {
+            turn(orbit_, -double(job_.spin), 0.0, 1.0);
+            orbit_used_ = true;
+            camera_changed();
+        }
+        const Clock::time_point start = Clock::now(); // after any wait for events
+        ImGui_ImplOpenGL3_NewFrame();
+        ImGui_ImplGlfw_NewFrame();
+        ImGui::NewFrame();
+        draw_panel();
+        ImGui::Render();
+        const bool rendered = render_frame(width, height);
+        ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+        glfwSwapBuffers(window_);
+
+        // Frame times: from the end of the wait for events to the end of the swap, of the
+        // frames that rendered a sample pass (a converged view only presents).
+        const double ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+        if (rendered) {
+            frame_ms_ = frame_times_.empty() ? ms : 0.9 * frame_ms_ + 0.1 * ms;
+            if (frame > 0) frame_times_.push_back(ms); // the first includes start-up
+        }
+        ++frame;
+        if (job_.frames > 0 && frame >= job_.frames) {
+            glFinish();
+            if (!job_.screenshot.empty()) screenshot(job_.screenshot);
+            if (message_is_error_) return 1;
+            break;
+        }
+    }
+    if (job_.timings && !frame_times_.empty()) {
+        std::vector<double> t = frame_times_;
+        std::sort(t.begin(), t.end());
+        const double mean = std::accumulate(t.begin(), t.end(), 0.0) / double(t.size());
+        std::fprintf(stderr,
+                     "view: {\"frames\": %zu, \"width\": %d, \"height\": %d, \"mean_ms\": %.3f, \"median_ms\": %.3f, "
+                     "\"fps\": %.2f, \"renderer\": \"%s\"}\n",
+                     t.size(), settings_.film.width, settings_.film.height, mean, t[t.size() / 2], 1000.0 / mean,
+                     printable(renderer_->renderer_name()).c_str());
+    }
+    return 0;
+}
+
+} // namespace
+
+int run(ViewJob job) {
+    Viewer viewer(std::move(job));
+    return viewer.run();
+}
+
+} // namespace glance::view

@@ -1,0 +1,38 @@
+// The view module: `glance view`'s window (GLFW 3.3, OpenGL 3.3 core), drawn by GlRenderer
+// (glance/gl.h) with a Dear ImGui panel of every look parameter. Below the CLI, which parses the
+// options and loads the files; docs/VIEWER.md has the keys and the design.
+#pragma once
+
+#include "glance/env.h"
+#include "glance/file_access.h"
+#include "glance/image.h"
+#include "glance/render.h"
+#include "glance/scene.h"
+
+#include <optional>
+#include <string>
+
+namespace glance::view {
+
+struct ViewJob {
+    Scene scene;
+    std::string model_name; ///< as given, for the title and messages
+    Environment env;        ///< as loaded: full range, turned by env_rotate
+    std::string env_name;
+    EnvRange range = EnvRange::Hdr;
+    float env_rotate = 0.0f;    ///< degrees, what env is turned by
+    RenderSettings settings;    ///< the look and film of `render`; film size = the framebuffer's
+    WriteOptions output;        ///< exposure and tone map of the display, and of screenshots
+    ReadLimits read;            ///< for files dropped on the window
+    int frames = 0;             ///< > 0: render this many frames, write the screenshot, exit
+    std::string screenshot;     ///< the file --frames writes, and the screenshot key's (empty: glance-view-N.png)
+    float spin = 0.0f;          ///< degrees the camera turns about the target each frame
+    bool timings = false;       ///< with frames: a JSON line of frame times on stderr
+    bool quiet = false;
+};
+
+/// Opens the window and runs until it is closed (or, with frames, until they are done). Throws
+/// glance::Error with one line where no window or OpenGL 3.3 core context can be made.
+int run(ViewJob job);
+
+} // namespace glance::view
