@@ -142,7 +142,7 @@ target_link_libraries(glance_program PRIVATE glance_cli)
 # headless through EGL, with the files of shaders/ built in (src/gl/embed_shaders.cmake).
 pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
 set(GLANCE_GL_SHADERS version_330.glsl fresnel.glsl envmap.glsl shading.glsl render.glsl render_mesh.vert
-    render_mesh.frag render_sphere.frag render_background.frag render_fullscreen.vert render_accumulate.frag
+    render_mesh.frag render_sphere.frag render_background.frag render_fullscreen.vert render_shade.frag
     shadow_depth.frag shadow_sphere.frag tonemap.glsl present.frag)
 list(TRANSFORM GLANCE_GL_SHADERS PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/shaders/ OUTPUT_VARIABLE GLANCE_GL_SHADER_PATHS)
 add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/gl/embedded_shaders.cpp

@@ -1,9 +1,11 @@
-// glance/shaders/render_sphere.frag -- the OpenGL backend's exact spheres: over a quad covering
-// the film, the camera's ray through the pixel against u_spheres (render.glsl), the exact normal,
-// and the hit's depth through u_view_projection as the mesh stage's. Misses are discarded.
-// Concatenated after version_330.glsl, fresnel.glsl, envmap.glsl, shading.glsl and render.glsl.
+// glance/shaders/render_sphere.frag -- the OpenGL backend's exact spheres into the G-buffer:
+// over a triangle covering the film, the camera's ray through the pixel against u_spheres
+// (render.glsl), the exact normal p - centre, the hit point, and the hit's depth through
+// u_view_projection as the mesh stage's. Misses are discarded. Concatenated after
+// version_330.glsl, fresnel.glsl, envmap.glsl, shading.glsl and render.glsl.
 
-layout(location = 0) out vec4 frag_colour;
+layout(location = 0) out vec4 g_normal;
+layout(location = 1) out vec4 g_position;
 
 void main() {
     vec3 dir = camera_ray();
@@ -15,5 +17,6 @@ void main() {
     float depth = 0.5 * clip.z / clip.w + 0.5;
     if (!(depth >= 0.0 && depth <= 1.0)) discard;
     gl_FragDepth = depth;
-    frag_colour = surface_colour(p - u_spheres[k].xyz, dir, p);
+    g_normal = vec4(p - u_spheres[k].xyz, 1.0);
+    g_position = vec4(p, 1.0);
 }

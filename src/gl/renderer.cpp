@@ -161,8 +161,8 @@ struct GlRenderer::Impl {
     // The programs: surfaces, background, accumulation, presentation; the shadow map's on demand.
     // The surface and background programs, one per combination of compile-time choices
     // (surface_defines), compiled when first drawn.
-    std::map<std::string, std::unique_ptr<Program>> meshes_by_defines, spheres_by_defines, backgrounds_by_defines;
-    Program accumulate{{"render_fullscreen.vert"}, {"render_accumulate.frag"}};
+    std::map<std::string, std::unique_ptr<Program>> spheres_by_defines, shades_by_defines, backgrounds_by_defines;
+    Program mesh{{"render_mesh.vert"}, {"render_mesh.frag"}};
     Program present{{"render_fullscreen.vert"}, {"tonemap.glsl", "present.frag"}};
     std::unique_ptr<Program> shadow_mesh, shadow_sphere;
     VertexArray empty_vao;
@@ -181,10 +181,11 @@ struct GlRenderer::Impl {
     bool shadow_valid = false;
     glm::vec3 shadow_light{0.0f};
 
-    // The targets: pass 0 draws straight into the sum (colour + depth); later passes draw into
-    // the pass target (sharing the depth) and are added to the sum.
-    Texture sum_colour, pass_colour, depth;
-    Framebuffer sum_fbo, pass_fbo;
+    // The targets: the G-buffer (normal and hit flag, position, depth) the surfaces are drawn
+    // into, and the sum the shading passes write (pass 0) or add to (later passes), which shares
+    // the G-buffer's depth for their depth tests.
+    Texture gbuffer_normal, gbuffer_position, depth, sum_colour;
+    Framebuffer gbuffer_fbo, sum_fbo;
     int width = 0, height = 0;
     int passes = 0;
     bool transparent = false;
@@ -211,16 +212,22 @@ struct GlRenderer::Impl {
         if (w > max_film || h > max_film)
             throw Error("size", "wider or taller than this OpenGL's " + std::to_string(max_film) + " pixels");
         glActiveTexture(GL_TEXTURE2);
-        define_texture(sum_colour.id, w, h, GL_RGBA32F, GL_RGBA, GL_FLOAT, nullptr);
-        define_texture(pass_colour.id, w, h, GL_RGBA32F, GL_RGBA, GL_FLOAT, nullptr);
+        define_texture(gbuffer_normal.id, w, h, GL_RGBA32F, GL_RGBA, GL_FLOAT, nullptr);
+        define_texture(gbuffer_position.id, w, h, GL_RGBA32F, GL_RGBA, GL_FLOAT, nullptr);
         define_texture(depth.id, w, h, GL_DEPTH_COMPONENT32F, GL_DEPTH_COMPONENT, GL_FLOAT, nullptr);
-        for (const auto& [fbo, colour] : {std::pair{sum_fbo.id, sum_colour.id}, std::pair{pass_fbo.id, pass_colour.id}}) {
-            glBindFramebuffer(GL_FRAMEBUFFER, fbo);
-            glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, colour, 0);
-            glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, depth.id, 0);
-            glDrawBuffer(GL_COLOR_ATTACHMENT0);
-            check_complete("RGBA32F render");
-        }
+        define_texture(sum_colour.id, w, h, GL_RGBA32F, GL_RGBA, GL_FLOAT, nullptr);
+        glBindFramebuffer(GL_FRAMEBUFFER, gbuffer_fbo.id);
+        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, gbuffer_normal.id, 0);
+        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_TEXTURE_2D, gbuffer_position.id, 0);
+        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, depth.id, 0);
+        const GLenum both[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
+        glDrawBuffers(2, both);
+        check_complete("G-buffer");
+        glBindFramebuffer(GL_FRAMEBUFFER, sum_fbo.id);
+        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, sum_colour.id, 0);
+        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, depth.id, 0);
+        glDrawBuffer(GL_COLOR_ATTACHMENT0);
+        check_complete("RGBA32F sum");
         glBindFramebuffer(GL_FRAMEBUFFER, 0);
         width = w;
         height = h;
@@ -317,8 +324,10 @@ void GlRenderer::render_pass(const ValidSettings& valid, int k) {
     if (s.look.shadows && k == 0 && !(r.shadow_valid && r.shadow_light == shading.light_direction))
         r.render_shadow_map(light, shading);
 
+    glActiveTexture(GL_TEXTURE3);
+    glBindTexture(GL_TEXTURE_2D, r.gbuffer_position.id);
     glActiveTexture(GL_TEXTURE2);
-    glBindTexture(GL_TEXTURE_2D, k == 0 ? 0 : r.pass_colour.id); // unit 2: u_pass, while accumulating
+    glBindTexture(GL_TEXTURE_2D, r.gbuffer_normal.id);
     glActiveTexture(GL_TEXTURE1);
     glBindTexture(GL_TEXTURE_2D, r.shadow_map.id);
     glActiveTexture(GL_TEXTURE0);
@@ -329,7 +338,7 @@ void GlRenderer::render_pass(const ValidSettings& valid, int k) {
                            : film.background.kind == Background::Kind::Colour ? 1
                                                                               : 0;
     const std::string defines = surface_defines(shading, s.look);
-    const Program& mesh = r.variant(r.meshes_by_defines, "render_mesh.vert", "render_mesh.frag", defines);
+    const Program& shade = r.variant(r.shades_by_defines, "render_fullscreen.vert", "render_shade.frag", defines);
     const Program& sphere = r.variant(r.spheres_by_defines, "render_fullscreen.vert", "render_sphere.frag", defines);
     const Program& background_program = r.variant(r.backgrounds_by_defines, "render_fullscreen.vert", "render_background.frag",
                                                   "#define GLANCE_BACKGROUND " + std::to_string(background) + "\n");
@@ -356,40 +365,48 @@ void GlRenderer::render_pass(const ValidSettings& valid, int k) {
         p.set("u_shadow_depth_scale", light.depth_scale);
     };
 
-    // The pass: surfaces nearest first by depth, then the background where none was drawn.
-    glBindFramebuffer(GL_FRAMEBUFFER, k == 0 ? r.sum_fbo.id : r.pass_fbo.id);
+    // 1. The G-buffer: surfaces nearest first by depth, each writing its normal (and the hit
+    //    flag) and position. Only the flag and the depth need clearing.
+    glBindFramebuffer(GL_FRAMEBUFFER, r.gbuffer_fbo.id);
     glDisable(GL_BLEND);
     glEnable(GL_DEPTH_TEST);
     glDepthMask(GL_TRUE);
     glDepthFunc(GL_LESS);
-    glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+    const GLfloat none[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+    glClearBufferfv(GL_COLOR, 0, none);
     glClearDepth(1.0);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glClear(GL_DEPTH_BUFFER_BIT);
     if (!r.meshes.empty()) {
-        set_common(mesh);
+        r.mesh.use();
+        r.mesh.set("u_view_projection", vp);
         for (const auto& m : r.meshes) m->draw();
     }
     if (!r.spheres.empty()) {
         set_common(sphere);
         draw_spheres(sphere, r.spheres, r.empty_vao.id);
     }
-    set_common(background_program);
-    background_program.set("u_background_colour", film.background.colour);
-    glDepthFunc(GL_LEQUAL);
+    // 2. Shading, written into the sum (pass 0) or added to it: the surfaces where the depth is
+    //    nearer than the far plane, then the background where it is not. The depth test leaves
+    //    out whole blocks of pixels before any shading, which a branch in one pass would not:
+    //    llvmpipe runs both sides of a branch.
+    glBindFramebuffer(GL_FRAMEBUFFER, r.sum_fbo.id);
     glDepthMask(GL_FALSE);
-    glBindVertexArray(r.empty_vao.id);
-    glDrawArrays(GL_TRIANGLES, 0, 3);
-    if (k > 0) { // added to the sum
-        glBindFramebuffer(GL_FRAMEBUFFER, r.sum_fbo.id);
-        glDisable(GL_DEPTH_TEST);
+    if (k > 0) {
         glEnable(GL_BLEND);
         glBlendEquation(GL_FUNC_ADD);
         glBlendFunc(GL_ONE, GL_ONE);
-        r.accumulate.use();
-        r.accumulate.set("u_pass", 2);
-        glDrawArrays(GL_TRIANGLES, 0, 3);
-        glDisable(GL_BLEND);
     }
+    glBindVertexArray(r.empty_vao.id);
+    set_common(shade);
+    shade.set("u_gbuffer_normal", 2);
+    shade.set("u_gbuffer_position", 3);
+    glDepthFunc(GL_GREATER);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    set_common(background_program);
+    background_program.set("u_background_colour", film.background.colour);
+    glDepthFunc(GL_LEQUAL);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glDisable(GL_BLEND);
     glDepthMask(GL_TRUE);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     r.passes = k + 1;

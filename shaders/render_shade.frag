@@ -1,0 +1,17 @@
+// glance/shaders/render_shade.frag -- the OpenGL backend's shading of the G-buffer (docs/GL.md):
+// where a surface was drawn (the pass's depth test keeps only those pixels), its normal and
+// position, the camera's ray through the pixel at this pass's sample, and surface_colour of
+// render.glsl. Concatenated after version_330.glsl, fresnel.glsl, envmap.glsl, shading.glsl and
+// render.glsl.
+
+uniform sampler2D u_gbuffer_normal;   ///< xyz the normal (not normalised), w 1 where a surface is
+uniform sampler2D u_gbuffer_position; ///< xyz the world position
+
+layout(location = 0) out vec4 frag_colour;
+
+void main() {
+    ivec2 at = ivec2(gl_FragCoord.xy);
+    vec3 normal = texelFetch(u_gbuffer_normal, at, 0).xyz;
+    vec3 p = texelFetch(u_gbuffer_position, at, 0).xyz;
+    frag_colour = surface_colour(normal, camera_ray(), p);
+}
