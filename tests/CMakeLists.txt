@@ -60,3 +60,7 @@ add_test(NAME install.library_exports_only_the_api COMMAND ${PROJECT_SOURCE_DIR}
 add_test(NAME install.gl_library_exports_only_the_api
   COMMAND ${PROJECT_SOURCE_DIR}/tools/check-exports.sh $<TARGET_FILE:glance_gl> "glance::render_gl(")
 add_subdirectory(gl)
+
+# glance view (src/view, docs/VIEWER.md): the orbit camera's arithmetic, and the window under a
+# private Xvfb against the headless render.
+glance_test(test_view LINK glance_view view/test_orbit.cpp view/test_view.cpp)

@@ -94,7 +94,8 @@ void name_value_forms(CLI::App& app) {
         {"", "f90", "F90"},             {"", "k", "K"},                    {"", "angles", "DEG,..."},
         {"", "steps", "N"},             {"", "format", "table|csv|json"},  {"", "models", "MODEL,..."},
         {"", "file", "FILE"},            {"", "frames", "N"},
-        {"", "screenshot", "FILE"},     {"", "spin", "DEG"},
+        {"", "screenshot", "FILE"},     {"", "spin", "DEG"},               {"", "drop", "FILE"},
+        {"", "keys", "KEYS"},
     };
     for (CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; }))
         for (CLI::Option* o : sub->get_options()) {
@@ -147,6 +148,8 @@ int run(int argc, char** argv) {
     view_cmd->add_option("--screenshot", va.screenshot,
                          "The image --frames writes, and the S key's (.png .exr .hdr .pfm; default glance-view-N.png)");
     view_cmd->add_option("--spin", va.spin, "Turn the camera about the model by DEG degrees each frame")->capture_default_str();
+    view_cmd->add_option("--drop", va.drops, "After the first frame, load FILE as if dropped on the window (scripts, tests)");
+    view_cmd->add_option("--keys", va.keys, "After the first frame (and --drop), press these keys: 1-4 f r s h (scripts, tests)");
 
     FresnelArgs fa;
     CLI::App* fresnel_cmd = app.add_subcommand("fresnel", "Reflectance against the angle of incidence, as a table");

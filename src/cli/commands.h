@@ -16,6 +16,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace glance::cli {
 
@@ -106,6 +107,8 @@ struct ViewArgs {
     std::optional<std::string> frames;
     std::optional<std::string> screenshot;
     std::string spin = "0";
+    std::vector<std::string> drops;
+    std::string keys;
 };
 int do_view(const RenderArgs& args, const ViewArgs& view);
 int do_compare(const RenderArgs& args, const std::string& panels);

@@ -5,6 +5,7 @@
 #include "view/viewer.h"
 
 #include <cmath>
+#include <cstring>
 
 namespace glance::cli {
 
@@ -23,6 +24,8 @@ int do_view(const RenderArgs& a, const ViewArgs& v) {
     } else if (frames > 0) {
         throw Error("--frames: give --screenshot FILE too, for the image it writes");
     }
+    for (const char key : v.keys)
+        if (!std::strchr("1234frsh", key)) throw Error(fmt::format("--keys: '{}' is not one of 1 2 3 4 f r s h", printable(std::string(1, key))));
     Scene scene = load_scene(a.model, job.read);
     Environment env = load_environment(a.env, EnvRange::Hdr, job.env_rotate, job.settings.film.limits, job.read);
     report_loading(a, scene, env);
@@ -39,6 +42,8 @@ int do_view(const RenderArgs& a, const ViewArgs& v) {
                        .frames = frames,
                        .screenshot = v.screenshot.value_or(""),
                        .spin = spin,
+                       .drops = v.drops,
+                       .keys = v.keys,
                        .timings = a.timings,
                        .quiet = a.quiet};
     return view::run(std::move(view));

@@ -322,8 +322,9 @@ void Viewer::environment_changed(bool map_changed) {
 
 void Viewer::load_dropped(const std::string& path) {
     const std::string ext = lower_extension(path);
+    const bool built_in = path == "sphere" || path == "torus" || path == "teapot";
     try {
-        if (is_model_file(ext)) {
+        if (built_in || is_model_file(ext)) {
             Scene scene = load_scene(path, job_.read);
             if (scene.bounds().radius() <= 0.0f && scene.spheres.empty()) throw Error(path + ": the model has no triangles");
             renderer_->set_scene(scene);
@@ -561,6 +562,15 @@ int Viewer::run() {
         if (rendered) {
             frame_ms_ = frame_times_.empty() ? ms : 0.9 * frame_ms_ + 0.1 * ms;
             if (frame > 0) frame_times_.push_back(ms); // the first includes start-up
+        }
+        if (frame == 0) { // scripted input, as if given after the first frame
+            dropped_ = job_.drops;
+            for (const char key : job_.keys) {
+                const int code = key >= '1' && key <= '4' ? GLFW_KEY_1 + (key - '1')
+                                 : key >= 'a' && key <= 'z' ? GLFW_KEY_A + (key - 'a')
+                                                            : GLFW_KEY_UNKNOWN;
+                if (code != GLFW_KEY_UNKNOWN) on_key(code, 0);
+            }
         }
         ++frame;
         if (job_.frames > 0 && frame >= job_.frames) {

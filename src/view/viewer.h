@@ -11,6 +11,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace glance::view {
 
@@ -27,6 +28,8 @@ struct ViewJob {
     int frames = 0;             ///< > 0: render this many frames, write the screenshot, exit
     std::string screenshot;     ///< the file --frames writes, and the screenshot key's (empty: glance-view-N.png)
     float spin = 0.0f;          ///< degrees the camera turns about the target each frame
+    std::vector<std::string> drops; ///< files handled as if dropped on the window after the first frame
+    std::string keys;           ///< keys pressed after the first frame (and the drops): 1-4 f r s h
     bool timings = false;       ///< with frames: a JSON line of frame times on stderr
     bool quiet = false;
 };
