@@ -1,5 +1,5 @@
 // glance/shaders/render_fullscreen.vert -- one triangle covering the viewport at the far plane
-// (depth 1), for the OpenGL backend's sphere, background, accumulation and shadow-sphere passes.
+// (depth 1), for the OpenGL backend's sphere, shading, background, presentation and shadow-sphere passes.
 // Concatenated after version_330.glsl; draw 3 vertices with no attributes (a bound VAO).
 
 void main() {

@@ -377,10 +377,13 @@ void Viewer::draw_panel() {
     ImGui::PushItemWidth(ImGui::GetFontSize() * 11.0f);
     ImGui::Text("%.2f ms/frame (%.1f fps), %d/%d samples", frame_ms_, frame_ms_ > 0.0 ? 1000.0 / frame_ms_ : 0.0,
                 renderer_->passes(), settings_.film.spp);
-    ImGui::TextDisabled("%dx%d  %s", settings_.film.width, settings_.film.height, renderer_->renderer_name().c_str());
-    if (!message_.empty())
+    ImGui::TextDisabled("%dx%d pixels", settings_.film.width, settings_.film.height);
+    if (!message_.empty()) { // wrapped, so that a long path does not widen the panel
+        ImGui::PushTextWrapPos(ImGui::GetFontSize() * 24.0f);
         ImGui::TextColored(message_is_error_ ? ImVec4(1.0f, 0.45f, 0.4f, 1.0f) : ImVec4(0.6f, 0.9f, 0.6f, 1.0f), "%s",
                            message_.c_str());
+        ImGui::PopTextWrapPos();
+    }
 
     bool look = false, env = false, map = false;
     Look& l = settings_.look;
@@ -493,6 +496,7 @@ void Viewer::draw_panel() {
         const Camera& c = settings_.camera;
         ImGui::Text("--camera-pos %g,%g,%g", c.position.x, c.position.y, c.position.z);
         ImGui::Text("--look-at %g,%g,%g", c.look_at.x, c.look_at.y, c.look_at.z);
+        ImGui::TextDisabled("%s", renderer_->renderer_name().c_str());
         ImGui::TextDisabled("model: %s", printable(job_.model_name).c_str());
         ImGui::TextDisabled("map: %s", printable(job_.env_name).c_str());
         if (ImGui::Button("screenshot (S)")) screenshot("");
