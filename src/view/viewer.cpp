@@ -24,6 +24,9 @@
 #include <fmt/core.h>
 #include <imgui.h>
 
+#include <dlfcn.h>
+#include <link.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -50,6 +53,19 @@ bool is_map_file(const std::string& ext) {
     return ext == ".hdr" || ext == ".exr" || ext == ".pfm" || ext == ".png" || ext == ".jpg" || ext == ".jpeg";
 }
 bool is_model_file(const std::string& ext) { return ext == ".obj" || ext == ".gltf" || ext == ".glb"; }
+
+// Keeps every shared library loaded so far loaded until the process ends. glfwTerminate
+// dlcloses the libraries GLFW opened (libGL, and through it Mesa's GLX driver; the X extension
+// libraries); Mesa keeps state it never frees, and once its library is unloaded that state is
+// unreachable: a leak LeakSanitizer reports against an unknown module.
+void pin_loaded_libraries() {
+    dl_iterate_phdr(
+        [](dl_phdr_info* info, std::size_t, void*) -> int {
+            if (info->dlpi_name && info->dlpi_name[0]) (void)dlopen(info->dlpi_name, RTLD_NOW | RTLD_NOLOAD);
+            return 0;
+        },
+        nullptr);
+}
 
 // GLFW's library state: initialised for the window's lifetime.
 struct GlfwLibrary {
@@ -181,6 +197,7 @@ Viewer::Viewer(ViewJob job)
     }
     ImGui_ImplGlfw_InitForOpenGL(window_, true);
     ImGui_ImplOpenGL3_Init("#version 330 core");
+    pin_loaded_libraries(); // now that the window, its context and the driver exist
 
     renderer_ = std::make_unique<GlRenderer>(job_.scene, current_);
     look_changed();
