@@ -7,8 +7,8 @@
 #
 #   bench/view.sh [--frames N] [--runs N] [--build DIR] [--data DIR]
 #
-# Prints Markdown tables on stdout. Needs ../shared/data, Xvfb and GNU time-free bash timing
-# (EPOCHREALTIME). Frame times exclude the first frame (start-up, shader compilation).
+# Prints Markdown tables on stdout. Needs ../shared/data and Xvfb; times with bash's
+# EPOCHREALTIME. Frame times exclude the first frame (start-up, shader compilation).
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 frames=60 runs=5 build="$here/build" data="$here/../shared/data"
@@ -37,17 +37,18 @@ view_json() { # view_json MODEL SIZE: the --timings line of one run
   "$glance" view "$1" --env "$data/env/city.hdr" --size "$2" --spp 1 --spin 0.5 --frames "$frames" \
     --screenshot "$work/shot.png" --timings -q 2>&1 | grep '^view:' | sed 's/^view: //'
 }
-field() { sed -n "s/.*\"$1\": \"*\([^,\"}]*\).*/\1/p"; }
+field() { sed -n "s/.*\"$1\": \([0-9.]*\).*/\1/p"; }
+renderer_of() { sed -n 's/.*"renderer": "\([^"]*\)".*/\1/p'; }
 
-renderer=$(view_json teapot 64x64 | field renderer)
+renderer=$(view_json teapot 64x64 | renderer_of)
 echo "## glance view, $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //')"
 echo
 echo "$renderer under Xvfb; $frames frames a run (the first left out), --spp 1 --spin 0.5."
 echo
 echo "| model | triangles | size | mean frame ms | median frame ms | fps (1000 / mean) |"
 echo "|---|---|---|---|---|---|"
-for model in teapot "$data/mesh/bunny.obj" "$data/mesh/dragon.obj"; do
-  tris=$("$glance" info "$model" --json | field triangles | tr -d ' ')
+for model in "$data/mesh/teapot.obj" "$data/mesh/bunny.obj" "$data/mesh/dragon.obj"; do
+  tris=$("$glance" info "$model" --json | sed -n 's/.*"triangles": \([0-9]*\).*/\1/p')
   for size in 800x800 1920x1080; do
     line=$(view_json "$model" "$size")
     printf "| %s | %s | %s | %.1f | %.1f | %.1f |\n" "$(basename "$model" .obj)" "$tris" "$size" \
@@ -75,4 +76,4 @@ echo
 echo "| backend | seconds | / cpu |"
 echo "|---|---|---|"
 cpu=$(median "$work/cpu") gl=$(median "$work/gl")
-printf "| cpu (Embree) | %s | 1.00 |\n| gl (%s, EGL headless) | %s | %.2f |\n" "$cpu" "$renderer" "$gl" "$(echo "$gl / $cpu" | bc -l)"
+printf "| cpu (Embree) | %s | 1.00 |\n| gl (%s; EGL, headless) | %s | %.2f |\n" "$cpu" "$renderer" "$gl" "$(echo "$gl / $cpu" | bc -l)"
