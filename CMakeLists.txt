@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(glance VERSION 0.1.0 LANGUAGES CXX
+project(glance VERSION 0.2.0 LANGUAGES CXX
         DESCRIPTION "Fresnel-modulated environment reflections (after Olano 2010)")
 
 set(CMAKE_CXX_STANDARD 20)
@@ -80,15 +80,18 @@ add_library(glance_objects OBJECT
   src/render/render.cpp
   src/render/note_panels.cpp
   src/plot/canvas.cpp
+  src/version/version.cpp
 )
+# glance/version.h, generated: the headers' version, installed with them.
+configure_file(cmake/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/include/glance/version.h @ONLY)
 set_target_properties(glance_objects PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 target_include_directories(glance_objects PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_include_directories(glance_objects PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src) # "io/checked.h"
 target_compile_definitions(glance_objects PUBLIC GLM_FORCE_XYZW_ONLY)
 target_compile_options(glance_objects PRIVATE ${GLANCE_WARNINGS})
-set(GLANCE_PRIVATE_DEPS embree TBB::tbb OpenEXR::OpenEXR PkgConfig::PNG PkgConfig::TURBOJPEG fmt::fmt
+set(GLANCE_PRIVATE_DEPS embree TBB::tbb OpenEXR::OpenEXR OpenEXR::OpenEXRCore PkgConfig::PNG PkgConfig::TURBOJPEG fmt::fmt
     nlohmann_json::nlohmann_json)
 target_link_libraries(glance_objects PUBLIC glm::glm PRIVATE ${GLANCE_PRIVATE_DEPS})
 if(GLANCE_FUZZ)
@@ -104,15 +107,18 @@ add_library(glance SHARED $<TARGET_OBJECTS:glance_objects>)
 add_library(glance::glance ALIAS glance)
 set_target_properties(glance PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
 target_include_directories(glance PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_compile_definitions(glance PUBLIC GLM_FORCE_XYZW_ONLY)
+# Consumers get C++20 (glance's headers use std::span and concepts) and no GLM configuration:
+# GLM_FORCE_XYZW_ONLY, which glance's own sources use, leaves glm::vec3's layout as it is.
+target_compile_features(glance PUBLIC cxx_std_20)
 target_link_libraries(glance PUBLIC glm::glm PRIVATE ${GLANCE_PRIVATE_DEPS})
 target_link_options(glance PRIVATE "LINKER:--version-script=${CMAKE_CURRENT_SOURCE_DIR}/cmake/libglance.map")
 set_target_properties(glance PROPERTIES LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmake/libglance.map)
 
 add_library(glance_internal STATIC $<TARGET_OBJECTS:glance_objects>)
-target_include_directories(glance_internal PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_include_directories(glance_internal PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_BINARY_DIR}/include
+  ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_definitions(glance_internal PUBLIC GLM_FORCE_XYZW_ONLY GLANCE_STATIC)
 target_link_libraries(glance_internal PUBLIC glm::glm ${GLANCE_PRIVATE_DEPS})
 
@@ -128,7 +134,6 @@ add_library(glance_cli STATIC
   src/cli/view_command.cpp
 )
 target_include_directories(glance_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_compile_definitions(glance_cli PRIVATE GLANCE_VERSION="${PROJECT_VERSION}")
 target_compile_options(glance_cli PRIVATE ${GLANCE_WARNINGS})
 target_link_libraries(glance_cli PUBLIC glance CLI11::CLI11 fmt::fmt)
 
@@ -169,7 +174,7 @@ set_target_properties(glance_gl PROPERTIES
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}
   INSTALL_RPATH "$ORIGIN")
 target_include_directories(glance_gl PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(glance_gl PUBLIC glance PRIVATE PkgConfig::EPOXY)
 target_link_options(glance_gl PRIVATE "LINKER:--version-script=${CMAKE_CURRENT_SOURCE_DIR}/cmake/libglance.map")
@@ -206,8 +211,13 @@ install(TARGETS glance EXPORT glanceTargets
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS glance_program RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/glance DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/include/glance/version.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/glance)
 install(DIRECTORY shaders/ DESTINATION ${CMAKE_INSTALL_DATADIR}/glance/shaders) # the GLSL mirror (docs/GLSL.md)
 install(FILES LICENSE README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+# pkg-config: glance.pc beside the libraries (cmake/glance.pc.in), paths relative to itself.
+file(RELATIVE_PATH GLANCE_PC_TO_PREFIX /prefix/${CMAKE_INSTALL_LIBDIR}/pkgconfig /prefix)
+configure_file(cmake/glance.pc.in ${CMAKE_CURRENT_BINARY_DIR}/glance.pc @ONLY)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/glance.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 install(EXPORT glanceTargets NAMESPACE glance:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/glance)
 include(CMakePackageConfigHelpers)
 configure_package_config_file(cmake/glanceConfig.cmake.in

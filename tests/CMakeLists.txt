@@ -35,6 +35,7 @@ glance_test(test_render render/test_render.cpp render/test_analytic_sphere.cpp)
 glance_test(test_cli LINK glance_cli cli/test_parse.cpp cli/test_bad_input.cpp cli/test_interrupt.cpp
   cli/test_fresnel_command.cpp cli/test_compare_plot.cpp cli/test_finite.cpp)
 glance_test(test_materials fresnel/test_materials.cpp)
+glance_test(test_version version/test_version.cpp)
 glance_test(test_plot LINK glance_internal plot/test_canvas.cpp)
 target_link_libraries(test_plot PRIVATE PkgConfig::STB) # stb_easy_font, the reference count
 
@@ -45,6 +46,7 @@ add_test(NAME install.consumer_builds_against_installed_package
     -DCONSUMER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/install/consumer
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install-check
     -DGENERATOR=${CMAKE_GENERATOR}
+    -DCXX=${CMAKE_CXX_COMPILER}
     "-DCONSUMER_FLAGS=$<$<BOOL:${GLANCE_SANITIZE}>:-fsanitize=address,undefined>"
     -P ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.cmake)
 set_tests_properties(install.consumer_builds_against_installed_package PROPERTIES TIMEOUT 300)

@@ -5,6 +5,7 @@
 #include "glance/error.h"
 #include "glance/fresnel_model.h"
 #include "glance/materials.h"
+#include "glance/version.h"
 
 #include <CLI/CLI.hpp>
 #include <fmt/core.h>
@@ -118,7 +119,10 @@ bool looks_like_a_model(std::string_view arg) {
 
 int run(int argc, char** argv) {
     CLI::App app{"glance: Fresnel-modulated environment reflections (after Olano 2010)", "glance"};
-    app.set_version_flag("--version", GLANCE_VERSION);
+    app.set_version_flag("--version", [] {
+        const LibraryVersions v = library_versions();
+        return fmt::format("glance {}\nEmbree {}, oneTBB {}, OpenEXR {}", version(), v.embree, v.tbb, v.openexr);
+    });
     app.require_subcommand(0, 1);
     app.footer("Without a command, glance renders: `glance`, `glance sphere -o s.png` and `glance render ...` are one command.\n"
                "Exit status: 0 done; 1 bad input or a failure (one line on stderr names the file or option);\n"

@@ -3,6 +3,8 @@
 // output file. Under the sanitizer build these also prove there is no crash.
 #include "support.h"
 
+#include <glance/version.h>
+
 #include <glance/image.h>
 
 #include <gtest/gtest.h>
@@ -197,7 +199,11 @@ TEST(Cli, InfoJsonDescribesAModel) {
 TEST(Cli, VersionAndHelp) {
     const auto v = test::run_glance("--version");
     EXPECT_EQ(v.status, 0);
-    EXPECT_NE(v.out.find("0.1.0"), std::string::npos);
+    // "glance 0.2.0", then the libraries it runs with, as they report themselves.
+    EXPECT_EQ(v.out.rfind(std::string("glance ") + GLANCE_VERSION_STRING + "\n", 0), 0u) << v.out;
+    EXPECT_NE(v.out.find("Embree 3."), std::string::npos) << v.out;
+    EXPECT_NE(v.out.find("oneTBB 20"), std::string::npos) << v.out;
+    EXPECT_NE(v.out.find("OpenEXR 3."), std::string::npos) << v.out;
     const auto h = test::run_glance("render --help");
     EXPECT_EQ(h.status, 0);
     EXPECT_NE(h.out.find("--blend"), std::string::npos);
