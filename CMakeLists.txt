@@ -210,6 +210,21 @@ install(TARGETS glance EXPORT glanceTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS glance_program RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# glance(1), from the program's own help (packaging/make-manpage.sh, Debian's help2man), and the
+# bash completion (packaging/glance.bash-completion).
+find_program(HELP2MAN help2man)
+if(HELP2MAN)
+  add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/glance.1
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/packaging/make-manpage.sh $<TARGET_FILE:glance_program> ${CMAKE_CURRENT_BINARY_DIR}/glance.1
+    DEPENDS glance_program ${CMAKE_CURRENT_SOURCE_DIR}/packaging/make-manpage.sh
+    COMMENT "Writing the man page glance(1)" VERBATIM)
+  add_custom_target(glance_man ALL DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/glance.1)
+  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/glance.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+else()
+  message(WARNING "help2man not found: no man page (tools/install-deps.sh installs it)")
+endif()
+install(FILES packaging/glance.bash-completion DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions
+        RENAME glance)
 install(DIRECTORY include/glance DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/include/glance/version.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/glance)
 install(DIRECTORY shaders/ DESTINATION ${CMAKE_INSTALL_DATADIR}/glance/shaders) # the GLSL mirror (docs/GLSL.md)

@@ -12,6 +12,7 @@ packages=(
   libgtest-dev libbenchmark-dev libtinyxml2-dev   # tests (tinyxml2 checks the SVG plots)
   libepoxy-dev libegl-dev libegl-mesa0 libgl1-mesa-dri glslang-tools  # tests/gl: headless EGL + GL (llvmpipe), glslangValidator
   libglfw3-dev libimgui-dev xvfb xauth  # glance view: window, panel; tests/view and bench/view.sh run it under Xvfb
+  help2man man-db bash-completion       # the man page glance(1) and its test; the bash completion's test
 )
 sudo=""
 if [ "$(id -u)" -ne 0 ]; then sudo="sudo"; fi
