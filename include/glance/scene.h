@@ -51,8 +51,9 @@ struct GLANCE_API Scene {
     std::size_t triangle_count() const;
 };
 
-/// Built-in names: "sphere", "torus", "teapot"; otherwise a path to .obj, .gltf or .glb, read by
-/// the policy of glance/file_access.h. Throws glance::Error naming the file and the problem; a
+/// Built-in names: "sphere", "torus", "teapot"; "-": standard input, told by its content (GLB,
+/// glTF JSON with embedded buffers only, else OBJ); otherwise a path to .obj, .gltf or .glb, read
+/// by the policy of glance/file_access.h. Throws glance::Error naming the file and the problem; a
 /// model with nothing renderable is an error.
 GLANCE_API Scene load_scene(const std::string& spec, const ReadLimits& limits = {});
 /// Throws glance::Error if rendering the scene would need more than 75% of available_bytes

@@ -28,13 +28,15 @@ void warn(bool quiet, const std::string& message) {
 
 void add_render_options(CLI::App& cmd, RenderArgs& a, OptionSet set) {
     const bool blend_and_range = set != OptionSet::Compare, image = set == OptionSet::Render;
-    cmd.add_option("model", a.model, "Model: .obj, .gltf, .glb, or built-in sphere|torus|teapot")->capture_default_str();
-    cmd.add_option("--env", a.env, "Environment map (.hdr .exr .pfm .png .jpg) or 'default'")->capture_default_str();
+    cmd.add_option("model", a.model, "Model: .obj, .gltf, .glb, built-in sphere|torus|teapot, or - (standard input)")
+        ->capture_default_str();
+    cmd.add_option("--env", a.env, "Environment map (.hdr .exr .pfm .png .jpg), 'default', or - (standard input)")->capture_default_str();
     if (blend_and_range)
         cmd.add_option("--env-range", a.env_range, "hdr (full range) or ldr (8-bit, the note's image c)")->capture_default_str();
     cmd.add_option("--env-rotate", a.env_rotate, "Turn the environment about +Y, degrees")->capture_default_str();
     if (set != OptionSet::View)
-        cmd.add_option("-o,--output", a.output, image ? "Output image: .png .exr .hdr .pfm" : "Output sheet (.png)")->capture_default_str();
+        cmd.add_option("-o,--output", a.output, image ? "Output image: .png .exr .hdr .pfm, or - (PNG to standard output)" : "Output sheet (.png)")
+            ->capture_default_str();
     cmd.add_option("--size", a.size,
                    set == OptionSet::Render    ? "Image size WIDTHxHEIGHT"
                    : set == OptionSet::Compare ? "Size of each panel WIDTHxHEIGHT"
@@ -79,6 +81,7 @@ void add_render_options(CLI::App& cmd, RenderArgs& a, OptionSet set) {
 }
 
 RenderJob parse_render_args(const RenderArgs& a) {
+    if (a.model == "-" && a.env == "-") throw Error("the model and --env: only one of them can be read from standard input");
     RenderJob job;
     RenderSettings& s = job.settings;
     std::tie(s.film.width, s.film.height) = parse_size(a.size, "--size");
@@ -160,6 +163,14 @@ class Stopwatch {
 };
 } // namespace
 
+namespace {
+// -o -: the whole encoded image at once, after the render, so a failed render writes nothing.
+void write_stdout(const std::vector<unsigned char>& bytes) {
+    if (std::fwrite(bytes.data(), 1, bytes.size(), stdout) != bytes.size() || std::fflush(stdout) != 0)
+        throw Error("-o -: writing standard output failed");
+}
+} // namespace
+
 int do_render(const RenderArgs& a) {
     Stopwatch clock;
     std::vector<std::pair<const char*, double>> stages;
@@ -167,11 +178,14 @@ int do_render(const RenderArgs& a) {
     if (gl && a.trace_only) throw Error("--trace-only: the gl backend traces no rays; use --backend cpu");
     const RenderJob job = parse_render_args(a);
     ValidSettings settings(job.settings); // every setting but the camera's placement, before any file is read
-    const ImageFormat format = format_from_path(a.output);
+    const bool to_stdout = a.output == "-";
+    if (to_stdout && !a.trace_only && isatty(STDOUT_FILENO))
+        throw Error("-o -: standard output is a terminal; pipe or redirect it (the image is binary PNG)");
+    const ImageFormat format = to_stdout ? ImageFormat::Png : format_from_path(a.output);
     if (format == ImageFormat::Pfm && job.settings.film.background.kind == Background::Kind::Transparent && !a.trace_only)
         throw Error(a.output + ": PFM has no alpha channel; write .exr or .png for --background transparent");
-    if (!a.trace_only) check_writable(a.output);
-    if (!a.trace_only) check_not_an_input(a.output, {a.model, a.env});
+    if (!a.trace_only && !to_stdout) check_writable(a.output);
+    if (!a.trace_only && !to_stdout) check_not_an_input(a.output, {a.model, a.env});
     stages.emplace_back("setup", clock.lap());
     const Scene scene = load_scene(a.model, job.read);
     stages.emplace_back("load_model", clock.lap());
@@ -193,7 +207,8 @@ int do_render(const RenderArgs& a) {
     if (!a.trace_only) {
         const std::vector<unsigned char> bytes = encode_image(format, img, job.output);
         stages.emplace_back("encode", clock.lap());
-        write_file(a.output, bytes);
+        if (to_stdout) write_stdout(bytes);
+        else write_file(a.output, bytes);
         stages.emplace_back("write", clock.lap());
     }
     if (a.timings) {

@@ -186,7 +186,8 @@ std::string_view json_text(const std::vector<unsigned char>& bytes, bool binary,
 // as decoded, and asks FileExists first: only declared external buffers "exist", so image
 // files are never opened; each read goes through the policy with the declared byteLength.
 struct Fetch {
-    const ReferencedFiles* refs = nullptr;
+    const ReferencedFiles* refs = nullptr; ///< null: no folder (from memory, or standard input)
+    std::string model;                      ///< the model's name, for messages
     const Declared* declared = nullptr;
     std::optional<Error> error;
 };
@@ -199,7 +200,9 @@ std::string fetch_expand(const std::string& uri, void*) { return uri; }
 bool fetch_read(std::vector<unsigned char>* out, std::string* err, const std::string& uri, void* user) {
     auto* f = static_cast<Fetch*>(user);
     try {
-        if (!f->refs) throw Error("no file access");
+        if (!f->refs)
+            throw Error(f->model + ": buffer '" + printable(uri.substr(0, 200)) +
+                        "' is a file, and a model read from memory or standard input has no folder to read it from; embed it");
         // Moved straight into tinygltf's buffer: no second copy of the bytes is kept.
         *out = f->refs->read(uri, f->declared->external_buffers.at(uri), "buffer");
         return true;
@@ -449,6 +452,7 @@ Scene parse_gltf(const std::vector<unsigned char>& bytes, const std::string& pat
     loader.SetImageLoader(skip_image, nullptr);
     Fetch fetch;
     fetch.refs = files;
+    fetch.model = path;
     fetch.declared = &declared;
     loader.SetFsCallbacks({fetch_exists, fetch_expand, fetch_read, fetch_write, &fetch});
     std::string err, warn;

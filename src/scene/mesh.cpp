@@ -122,6 +122,23 @@ void check_memory_for(const Scene& scene, const std::string& name, double availa
     check_memory_for_counts(scene.triangle_count(), vertices, name, available_bytes);
 }
 
+namespace {
+
+// "-": standard input, read up to the limit, the format told by its content: a GLB's magic
+// "glTF", a glTF's JSON object (only embedded buffers: there is no folder to resolve files
+// against), or else OBJ text.
+Scene read_model_from_stdin(const ReadLimits& limits) {
+    const std::vector<unsigned char> bytes = read_user_file("-", limits);
+    const std::string name = "standard input";
+    if (bytes.size() >= 4 && std::equal(bytes.begin(), bytes.begin() + 4, "glTF")) return parse_gltf(bytes, name, true);
+    std::size_t i = bytes.size() >= 3 && bytes[0] == 0xEF && bytes[1] == 0xBB && bytes[2] == 0xBF ? 3 : 0; // UTF-8 BOM
+    while (i < bytes.size() && (bytes[i] == ' ' || bytes[i] == '\t' || bytes[i] == '\r' || bytes[i] == '\n')) ++i;
+    if (i < bytes.size() && bytes[i] == '{') return parse_gltf(bytes, name, false);
+    return parse_obj(std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()), name);
+}
+
+} // namespace
+
 Scene load_scene(const std::string& spec, const ReadLimits& limits) {
     Scene scene;
     if (spec == "sphere") {
@@ -130,6 +147,8 @@ Scene load_scene(const std::string& spec, const ReadLimits& limits) {
         scene.meshes.push_back(make_torus());
     } else if (spec == "teapot") {
         scene.meshes.push_back(make_teapot());
+    } else if (spec == "-") {
+        scene = read_model_from_stdin(limits);
     } else {
         const std::string ext = lower_extension(spec);
         if (ext == ".obj") scene = load_obj(spec, limits);

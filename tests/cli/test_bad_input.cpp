@@ -297,3 +297,65 @@ TEST(CliCommandLine, HelpFormsCommentStdoutAndPfmAlpha) {
     EXPECT_NE(p.err.find("out.pfm: PFM has no alpha channel"), std::string::npos) << p.err;
     EXPECT_FALSE(std::filesystem::exists(d / "out.pfm"));
 }
+
+namespace {
+// The program with standard input from a file, standard output to another.
+test::RunResult run_with_stdin(const std::string& args, const std::string& in, const std::string& out) {
+    const std::string err = out + ".err";
+    const int raw = std::system(("'" GLANCE_EXE "' " + args + " <'" + in + "' >'" + out + "' 2>'" + err + "'").c_str());
+    test::RunResult r;
+    r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);
+    r.out = test::read_bytes(out);
+    r.err = test::read_bytes(err);
+    return r;
+}
+} // namespace
+
+TEST(CliStreams, ModelAndMapFromStandardInputAndPngToStandardOutput) {
+    test::ScratchDir dir;
+    // An OBJ on standard input renders as the same OBJ from its file.
+    const std::string obj = dir / "quad.obj";
+    test::write_bytes(obj, "v -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nf 1 2 3 4\n");
+    const std::string from_file = dir / "file.pfm", from_stdin = dir / "stdin.pfm";
+    ASSERT_EQ(test::run_glance("render '" + obj + "' --size 48x40 --spp 1 -o '" + from_file + "' -q").status, 0);
+    const auto r = run_with_stdin("render - --size 48x40 --spp 1 -o '" + from_stdin + "' -q", obj, dir / "out");
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(test::read_bytes(from_stdin), test::read_bytes(from_file));
+
+    // A glTF on standard input: embedded buffers load; an external one has no folder to come from.
+    const std::string embedded = dir / "tri.gltf", external = dir / "ext.gltf";
+    test::write_bytes(embedded, R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],"nodes":[{"mesh":0}],
+      "meshes":[{"primitives":[{"attributes":{"POSITION":0}}]}],
+      "buffers":[{"byteLength":36,"uri":"data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAA"}],
+      "bufferViews":[{"buffer":0,"byteOffset":0,"byteLength":36}],
+      "accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3","min":[0,0,0],"max":[1,1,0]}]})");
+    std::string text = test::read_bytes(embedded);
+    test::write_bytes(external, text.replace(text.find("data:"), text.find('"', text.find("data:")) - text.find("data:"), "tri.bin"));
+    EXPECT_EQ(run_with_stdin("render - --size 16x16 --spp 1 -o '" + (dir / "g.pfm") + "' -q", embedded, dir / "out").status, 0);
+    const auto ext = run_with_stdin("render - --size 16x16 --spp 1 -o '" + (dir / "e.pfm") + "' -q", external, dir / "out");
+    EXPECT_EQ(ext.status, 1);
+    EXPECT_NE(ext.err.find("standard input"), std::string::npos) << ext.err;
+
+    // A map on standard input is the same map as its file.
+    const std::string map = dir / "sky.hdr", env_file = dir / "env_file.pfm", env_stdin = dir / "env_stdin.pfm";
+    glance::Image sky(32, 16, 3);
+    for (std::size_t i = 0; i < sky.pixels.size(); ++i) sky.pixels[i] = 0.1f + float(i % 7) * 0.2f;
+    glance::write_image(map, sky);
+    ASSERT_EQ(test::run_glance("render sphere --env '" + map + "' --size 32x32 --spp 1 -o '" + env_file + "' -q").status, 0);
+    ASSERT_EQ(run_with_stdin("render sphere --env - --size 32x32 --spp 1 -o '" + env_stdin + "' -q", map, dir / "out").status, 0);
+    EXPECT_EQ(test::read_bytes(env_stdin), test::read_bytes(env_file));
+
+    // -o -: the PNG on standard output, the same pixels as the file (and nothing written to "-").
+    const std::string png = dir / "file.png";
+    ASSERT_EQ(test::run_glance("render teapot --size 40x30 --spp 1 -o '" + png + "' -q").status, 0);
+    const auto piped = run_with_stdin("render teapot --size 40x30 --spp 1 -o - -q", "/dev/null", dir / "piped.png");
+    ASSERT_EQ(piped.status, 0) << piped.err;
+    EXPECT_EQ(piped.out.rfind("\x89PNG\r\n\x1a\n", 0), 0u);
+    EXPECT_EQ(glance::load_image(dir / "piped.png").pixels, glance::load_image(png).pixels);
+    EXPECT_FALSE(std::filesystem::exists("-"));
+
+    // Both from standard input: one line, exit 1.
+    const auto both = run_with_stdin("render - --env - -q", obj, dir / "out");
+    EXPECT_EQ(both.status, 1);
+    EXPECT_NE(both.err.find("only one of them can be read from standard input"), std::string::npos) << both.err;
+}
