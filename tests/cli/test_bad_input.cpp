@@ -359,3 +359,15 @@ TEST(CliStreams, ModelAndMapFromStandardInputAndPngToStandardOutput) {
     EXPECT_EQ(both.status, 1);
     EXPECT_NE(both.err.find("only one of them can be read from standard input"), std::string::npos) << both.err;
 }
+
+TEST(CliStreams, PngToATerminalIsRefused) {
+    // script(1) (util-linux, in every Debian) runs the command with a terminal as its output.
+    if (std::system("command -v script >/dev/null 2>&1") != 0) GTEST_SKIP() << "no script(1)";
+    test::ScratchDir dir;
+    const std::string log = dir / "log";
+    const int raw = std::system(("script -qec \"'" GLANCE_EXE "' render teapot --size 8x8 -o - -q\" /dev/null >'" + log + "' 2>&1").c_str());
+    EXPECT_EQ(WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, 1);
+    const std::string out = test::read_bytes(log);
+    EXPECT_NE(out.find("standard output is a terminal"), std::string::npos) << out;
+    EXPECT_EQ(out.find("PNG\r\n"), std::string::npos); // no image bytes reached the terminal
+}
