@@ -138,8 +138,12 @@ target_compile_options(glance_cli PRIVATE ${GLANCE_WARNINGS})
 target_link_libraries(glance_cli PUBLIC glance CLI11::CLI11 fmt::fmt)
 
 add_executable(glance_program app/main.cpp)
-set_target_properties(glance_program PROPERTIES OUTPUT_NAME glance
-  INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+set_target_properties(glance_program PROPERTIES OUTPUT_NAME glance)
+# Installed anywhere but a system prefix, the program finds its libraries beside it; in /usr
+# (the Debian package) the dynamic linker does, and Debian policy wants no RUNPATH there.
+if(NOT CMAKE_INSTALL_PREFIX STREQUAL "/usr")
+  set_target_properties(glance_program PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+endif()
 target_compile_options(glance_program PRIVATE ${GLANCE_WARNINGS})
 target_link_libraries(glance_program PRIVATE glance_cli)
 
@@ -171,8 +175,10 @@ target_link_libraries(glance_gl_objects PRIVATE glm::glm PkgConfig::EPOXY)
 add_library(glance_gl SHARED $<TARGET_OBJECTS:glance_gl_objects>)
 add_library(glance::glance_gl ALIAS glance_gl)
 set_target_properties(glance_gl PROPERTIES
-  VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}
-  INSTALL_RPATH "$ORIGIN")
+  VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+if(NOT CMAKE_INSTALL_PREFIX STREQUAL "/usr")
+  set_target_properties(glance_gl PROPERTIES INSTALL_RPATH "$ORIGIN")
+endif()
 target_include_directories(glance_gl PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
@@ -243,6 +249,23 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/glanceConfigVersion
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/glanceConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/glanceConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/glance)
+
+# --- the Debian package: `cmake -S . -B build -DCMAKE_INSTALL_PREFIX=/usr && cmake --build build
+# && (cd build && cpack -G DEB)` (README, "Debian package"); dependencies by dpkg-shlibdeps.
+set(CPACK_PACKAGE_NAME glance)
+set(CPACK_PACKAGE_VENDOR "glance")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "Fresnel-modulated environment reflections (after Olano 2010): renderer, viewer, library, shaders")
+set(CPACK_PACKAGE_DESCRIPTION "glance renders a model under an HDR environment map with Olano's Fresnel environment trick\n(Blinn-Phong blended with a mirror reflection by the Fresnel reflectance) on the CPU (Embree)\nor with OpenGL, shows it live in a window (glance view), and ships the library, its headers,\nCMake and pkg-config files, and the GLSL shaders.")
+set(CPACK_PACKAGE_CONTACT "glance developers")
+set(CPACK_RESOURCE_FILE_LICENSE ${CMAKE_CURRENT_SOURCE_DIR}/LICENSE)
+set(CPACK_DEBIAN_PACKAGE_SECTION graphics)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "libglm-dev") # glm is header-only: what glance's headers include
+# OpenGL is loaded at run time (libepoxy dlopens libEGL and libGL), so shlibdeps cannot see it.
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "libegl1, libgl1, libegl-mesa0, libgl1-mesa-dri")
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_PACKAGING_INSTALL_PREFIX ${CMAKE_INSTALL_PREFIX})
+include(CPack)
 
 if(GLANCE_BUILD_TESTS)
   enable_testing()
