@@ -71,6 +71,9 @@ struct FresnelChoice {
 
 /// Whether a model is defined for a conductor (true) or a dielectric (false).
 GLANCE_API bool applies_to(FresnelModel model, bool conductor);
+/// Throws glance::Error (field "fresnel") saying which surfaces the model is for, unless it
+/// applies_to the surface: the one wording of the refusal, for every caller.
+GLANCE_API void check_applies(FresnelModel model, bool conductor);
 
 /// Parses "name" or "name:PARAM". Throws glance::Error with field "fresnel" naming the problem
 /// (unknown name, a parameter missing, not allowed, not a number, or outside its range).

@@ -213,9 +213,7 @@ int do_fresnel(const FresnelArgs& a) {
         if (!c.f0_given) c.f0 = c.conductor ? fr::conductor_f0(c.eta, c.k) : fr::f0_from_ior(c.eta);
     }
     // The model against the surface and its parameter, by the registry's rules, in double.
-    if (!applies_to(choice.model, s.channel[0].conductor))
-        throw Error("fresnel", std::string(model.name) + (model.applies == Applies::Dielectrics ? " is for dielectrics, not a conductor"
-                                                                                             : " is for conductors, not a dielectric"));
+    check_applies(choice.model, s.channel[0].conductor);
     check_choice(choice);
     std::array<double, 3> param{};
     for (int i = 0; i < s.channels; ++i) param[i] = parameter(choice, s.channel[i], i);

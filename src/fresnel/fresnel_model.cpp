@@ -185,12 +185,16 @@ Interface conductor_interface(glm::vec3 eta, glm::vec3 k) {
     return s;
 }
 
+void check_applies(FresnelModel model, bool conductor) {
+    if (applies_to(model, conductor)) return;
+    const ModelInfo& m = model_info(model);
+    throw Error("fresnel", m.applies == Applies::Dielectrics
+                               ? std::string(m.name) + " is for dielectrics; use exact or schlick for a conductor"
+                               : std::string(m.name) + " is for conductors (a complex index, e.g. a named metal); the surface is a dielectric");
+}
+
 FresnelParams resolve_fresnel(const FresnelChoice& choice, const Interface& surface) {
-    const ModelInfo& m = model_info(choice.model);
-    if (!applies_to(choice.model, surface.conductor))
-        throw Error("fresnel", m.applies == Applies::Dielectrics
-                                   ? std::string(m.name) + " is for dielectrics; use exact or schlick for a conductor"
-                                   : std::string(m.name) + " is for conductors (a complex index, e.g. a named metal); the surface is a dielectric");
+    check_applies(choice.model, surface.conductor);
     check_choice(choice);
     FresnelParams p;
     p.model = choice.model;

@@ -170,3 +170,19 @@ TEST(FresnelCommand, SchlickErrorReportsTheFittedF82TintForMetals) {
     const auto f = nlohmann::json::parse(t.out);
     EXPECT_NEAR(f["rows"][0]["F_r"].get<double>(), j["rows"][1]["F0"].get<double>(), 1e-9);
 }
+
+TEST(FresnelCommand, ADoesNotApplyRefusalIsWordedOnceForEveryCommand) {
+    // glance::check_applies: render's --blend and fresnel's --model say the same thing.
+    const auto problem = [](const std::string& args, const std::string& flag) {
+        const auto r = test::run_glance(args);
+        EXPECT_EQ(r.status, 1) << args;
+        const std::size_t at = r.err.find(flag + ": ");
+        return at == std::string::npos ? r.err : r.err.substr(at + flag.size() + 2);
+    };
+    EXPECT_EQ(problem("fresnel --model cook-torrance --material gold", "--model"),
+              problem("render sphere --blend cook-torrance --material gold -q -o x.png", "--blend"));
+    EXPECT_EQ(problem("fresnel --model cook-torrance --ior 0.2 --k 3", "--model"),
+              problem("render sphere --blend cook-torrance --material silver -q -o x.png", "--blend"));
+    EXPECT_NE(problem("fresnel --model cook-torrance --ior 0.2 --k 3", "--model").find("is for dielectrics"), std::string::npos);
+    // (fresnel makes a conductor of a bare index for the conductor models, so f82-tint is not refused there.)
+}
