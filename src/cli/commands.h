@@ -75,6 +75,9 @@ enum class OptionSet { Render, Compare, View };
 /// Adds the options shared by render, compare and view.
 void add_render_options(CLI::App& cmd, RenderArgs& args, OptionSet set);
 RenderJob parse_render_args(const RenderArgs& args);
+/// The checks an output image passes before any file is read: its format from its name, no PFM
+/// for a transparent background, the writing policy (check_writable), and not one of the inputs.
+ImageFormat check_output_image(const std::string& path, const RenderArgs& args, const RenderJob& job);
 /// The default camera framing the scene, then the user's placement (checked).
 void place_camera(ValidSettings& settings, const RenderJob& job, const Scene& scene);
 void warn(bool quiet, const std::string& message);

@@ -161,15 +161,22 @@ class Stopwatch {
   private:
     std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
 };
-} // namespace
 
-namespace {
 // -o -: the whole encoded image at once, after the render, so a failed render writes nothing.
 void write_stdout(const std::vector<unsigned char>& bytes) {
     if (std::fwrite(bytes.data(), 1, bytes.size(), stdout) != bytes.size() || std::fflush(stdout) != 0)
         throw Error("-o -: writing standard output failed");
 }
 } // namespace
+
+ImageFormat check_output_image(const std::string& path, const RenderArgs& a, const RenderJob& job) {
+    const ImageFormat format = format_from_path(path);
+    if (format == ImageFormat::Pfm && job.settings.film.background.kind == Background::Kind::Transparent)
+        throw Error(path + ": PFM has no alpha channel; write .exr or .png for --background transparent");
+    check_writable(path);
+    check_not_an_input(path, {a.model, a.env});
+    return format;
+}
 
 int do_render(const RenderArgs& a) {
     Stopwatch clock;
@@ -181,11 +188,9 @@ int do_render(const RenderArgs& a) {
     const bool to_stdout = a.output == "-";
     if (to_stdout && !a.trace_only && isatty(STDOUT_FILENO))
         throw Error("-o -: standard output is a terminal; pipe or redirect it (the image is binary PNG)");
-    const ImageFormat format = to_stdout ? ImageFormat::Png : format_from_path(a.output);
-    if (format == ImageFormat::Pfm && job.settings.film.background.kind == Background::Kind::Transparent && !a.trace_only)
-        throw Error(a.output + ": PFM has no alpha channel; write .exr or .png for --background transparent");
-    if (!a.trace_only && !to_stdout) check_writable(a.output);
-    if (!a.trace_only && !to_stdout) check_not_an_input(a.output, {a.model, a.env});
+    const ImageFormat format = to_stdout      ? ImageFormat::Png
+                               : a.trace_only ? format_from_path(a.output)
+                                              : check_output_image(a.output, a, job);
     stages.emplace_back("setup", clock.lap());
     const Scene scene = load_scene(a.model, job.read);
     stages.emplace_back("load_model", clock.lap());

@@ -17,10 +17,7 @@ int do_view(const RenderArgs& a, const ViewArgs& v) {
     const float spin = parse_number(v.spin, "--spin");
     if (!(std::abs(spin) <= 360.0f)) throw Error("--spin: must be in [-360, 360] degrees per frame");
     if (v.screenshot) {
-        if (format_from_path(*v.screenshot) == ImageFormat::Pfm && job.settings.film.background.kind == Background::Kind::Transparent)
-            throw Error(*v.screenshot + ": PFM has no alpha channel; write .exr or .png for --background transparent");
-        check_writable(*v.screenshot);
-        check_not_an_input(*v.screenshot, {a.model, a.env});
+        (void)check_output_image(*v.screenshot, a, job);
     } else if (frames > 0) {
         throw Error("--frames: give --screenshot FILE too, for the image it writes");
     }

@@ -35,6 +35,7 @@ class Program {
     void set(const std::string& name, float v) const { glUniform1f(at(name), v); }
     void set(const std::string& name, glm::vec2 v) const { glUniform2f(at(name), v.x, v.y); }
     void set(const std::string& name, glm::vec3 v) const { glUniform3f(at(name), v.x, v.y, v.z); }
+    void set(const std::string& name, glm::vec4 v) const { glUniform4f(at(name), v.x, v.y, v.z, v.w); }
     void set(const std::string& name, const glm::mat4& m) const { glUniformMatrix4fv(at(name), 1, GL_FALSE, &m[0][0]); }
     /// The uniform structs of fresnel.glsl and shading.glsl, field by field (docs/GLSL.md).
     void set(const std::string& name, const FresnelParams& p) const;

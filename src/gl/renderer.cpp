@@ -158,11 +158,12 @@ std::string surface_defines(const ShadingInputs& shading, const Look& look) {
 } // namespace
 
 struct GlRenderer::Impl {
-    // The programs: surfaces, background, accumulation, presentation; the shadow map's on demand.
-    // The surface and background programs, one per combination of compile-time choices
-    // (surface_defines), compiled when first drawn.
-    std::map<std::string, std::unique_ptr<Program>> spheres_by_defines, shades_by_defines, backgrounds_by_defines;
+    // The programs. The G-buffer's (meshes, spheres) and the presentation need no compile-time
+    // choice; the shading and the background have one program per combination of them
+    // (surface_defines), compiled when first drawn; the shadow map's on demand.
     Program mesh{{"render_mesh.vert"}, {"render_mesh.frag"}};
+    Program sphere{{"render_fullscreen.vert"}, surface("render_sphere.frag")};
+    std::map<std::string, std::unique_ptr<Program>> shades_by_defines, backgrounds_by_defines;
     Program present{{"render_fullscreen.vert"}, {"tonemap.glsl", "present.frag"}};
     std::unique_ptr<Program> shadow_mesh, shadow_sphere;
     VertexArray empty_vao;
@@ -339,7 +340,6 @@ void GlRenderer::render_pass(const ValidSettings& valid, int k) {
                                                                               : 0;
     const std::string defines = surface_defines(shading, s.look);
     const Program& shade = r.variant(r.shades_by_defines, "render_fullscreen.vert", "render_shade.frag", defines);
-    const Program& sphere = r.variant(r.spheres_by_defines, "render_fullscreen.vert", "render_sphere.frag", defines);
     const Program& background_program = r.variant(r.backgrounds_by_defines, "render_fullscreen.vert", "render_background.frag",
                                                   "#define GLANCE_BACKGROUND " + std::to_string(background) + "\n");
     const glm::vec2 jitter = sample_offsets(film.spp)[std::size_t(k)];
@@ -382,8 +382,8 @@ void GlRenderer::render_pass(const ValidSettings& valid, int k) {
         for (const auto& m : r.meshes) m->draw();
     }
     if (!r.spheres.empty()) {
-        set_common(sphere);
-        draw_spheres(sphere, r.spheres, r.empty_vao.id);
+        set_common(r.sphere);
+        draw_spheres(r.sphere, r.spheres, r.empty_vao.id);
     }
     // 2. Shading, written into the sum (pass 0) or added to it: the surfaces where the depth is
     //    nearer than the far plane, then the background where it is not. The depth test leaves
@@ -456,7 +456,7 @@ void GlRenderer::present(const WriteOptions& options, int x, int y, int w, int h
     r.present.use();
     r.present.set("u_sum", 0);
     r.present.set("u_film", glm::vec2(float(r.width), float(r.height)));
-    glUniform4f(r.present.at("u_viewport"), float(x), float(y), float(w), float(h));
+    r.present.set("u_viewport", glm::vec4(float(x), float(y), float(w), float(h)));
     r.present.set("u_passes", float(r.passes));
     r.present.set("u_transparent", r.transparent ? 1 : 0);
     r.present.set("u_scale", std::exp2(options.exposure));

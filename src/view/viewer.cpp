@@ -96,6 +96,7 @@ class Viewer {
     void on_scroll(double dy);
     void on_drop(int count, const char** paths);
 
+    std::string title() const { return "glance view - " + printable(job_.model_name) + " under " + printable(job_.env_name); }
     void size_framebuffer(int width, int height);
     void load_dropped(const std::string& path);
     void set_panel(int index);
@@ -147,7 +148,7 @@ class Viewer {
 };
 
 Viewer::Viewer(ViewJob job)
-    : job_(std::move(job)), settings_(job_.settings), output_(job_.output), hdr_(job_.env),
+    : job_(std::move(job)), settings_(job_.settings), output_(job_.output), hdr_(std::move(job_.env)),
       current_(job_.range == EnvRange::Ldr ? hdr_.to_ldr() : hdr_), range_(job_.range), rotate_(job_.env_rotate),
       initial_rotate_(job_.env_rotate), initial_camera_(job_.settings.camera), orbit_(orbit_of(job_.settings.camera)) {
     if (range_ == EnvRange::Ldr) ldr_ = current_;
@@ -166,8 +167,7 @@ Viewer::Viewer(ViewJob job)
     glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
     glfwWindowHint(GLFW_SCALE_TO_MONITOR, GLFW_FALSE);
     glfwWindowHint(GLFW_COCOA_RETINA_FRAMEBUFFER, GLFW_TRUE);
-    const std::string title = "glance view - " + printable(job_.model_name) + " under " + printable(job_.env_name);
-    window_ = glfwCreateWindow(settings_.film.width, settings_.film.height, title.c_str(), nullptr, nullptr);
+    window_ = glfwCreateWindow(settings_.film.width, settings_.film.height, title().c_str(), nullptr, nullptr);
     if (!window_)
         throw Error("view: no OpenGL 3.3 core window (" + glfw_error_text() + "); install libgl1-mesa-dri, or use glance render --backend gl");
     glfwMakeContextCurrent(window_);
@@ -361,7 +361,7 @@ void Viewer::load_dropped(const std::string& path) {
         } else {
             throw Error(path + ": not a model (.obj .gltf .glb) or an environment map (.hdr .exr .pfm .png .jpg)");
         }
-        glfwSetWindowTitle(window_, ("glance view - " + printable(job_.model_name) + " under " + printable(job_.env_name)).c_str());
+        glfwSetWindowTitle(window_, title().c_str());
     } catch (const std::exception& e) {
         // The view goes on with what it had; the renderer still holds the old scene or map.
         report(e.what(), true);

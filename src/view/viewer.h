@@ -18,7 +18,7 @@ namespace glance::view {
 struct ViewJob {
     Scene scene;
     std::string model_name; ///< as given, for the title and messages
-    Environment env;        ///< as loaded: full range, turned by env_rotate
+    Environment env;        ///< as loaded: full range, turned by env_rotate (the viewer takes it over)
     std::string env_name;
     EnvRange range = EnvRange::Hdr;
     float env_rotate = 0.0f;    ///< degrees, what env is turned by
