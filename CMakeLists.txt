@@ -15,6 +15,9 @@ option(GLANCE_BUILD_TESTS "Build the test suite" ON)
 option(GLANCE_BUILD_BENCH "Build the benchmarks" ON)
 option(GLANCE_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(GLANCE_FUZZ "Build the libFuzzer harnesses (clang; implies ASan + UBSan)" OFF)
+# libglance and libglance_gl: shared (the default, and the Debian package) or static archives
+# (-DBUILD_SHARED_LIBS=OFF; glanceConfig.cmake and glance.pc then name their dependencies).
+option(BUILD_SHARED_LIBS "Build libglance and libglance_gl as shared libraries" ON)
 
 include(GNUInstallDirs)
 
@@ -103,7 +106,7 @@ else()
   list(APPEND GLANCE_PRIVATE_DEPS TinyGLTF::TinyGLTF PkgConfig::STB)
 endif()
 
-add_library(glance SHARED $<TARGET_OBJECTS:glance_objects>)
+add_library(glance $<TARGET_OBJECTS:glance_objects>) # shared or static: BUILD_SHARED_LIBS
 add_library(glance::glance ALIAS glance)
 set_target_properties(glance PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
 target_include_directories(glance PUBLIC
@@ -113,8 +116,10 @@ target_include_directories(glance PUBLIC
 # GLM_FORCE_XYZW_ONLY, which glance's own sources use, leaves glm::vec3's layout as it is.
 target_compile_features(glance PUBLIC cxx_std_20)
 target_link_libraries(glance PUBLIC glm::glm PRIVATE ${GLANCE_PRIVATE_DEPS})
-target_link_options(glance PRIVATE "LINKER:--version-script=${CMAKE_CURRENT_SOURCE_DIR}/cmake/libglance.map")
-set_target_properties(glance PROPERTIES LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmake/libglance.map)
+if(BUILD_SHARED_LIBS)
+  target_link_options(glance PRIVATE "LINKER:--version-script=${CMAKE_CURRENT_SOURCE_DIR}/cmake/libglance.map")
+  set_target_properties(glance PROPERTIES LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmake/libglance.map)
+endif()
 
 add_library(glance_internal STATIC $<TARGET_OBJECTS:glance_objects>)
 target_include_directories(glance_internal PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_BINARY_DIR}/include
@@ -172,7 +177,7 @@ target_include_directories(glance_gl_objects PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
 target_compile_definitions(glance_gl_objects PRIVATE GLM_FORCE_XYZW_ONLY)
 target_compile_options(glance_gl_objects PRIVATE ${GLANCE_WARNINGS})
 target_link_libraries(glance_gl_objects PRIVATE glm::glm PkgConfig::EPOXY)
-add_library(glance_gl SHARED $<TARGET_OBJECTS:glance_gl_objects>)
+add_library(glance_gl $<TARGET_OBJECTS:glance_gl_objects>) # shared or static: BUILD_SHARED_LIBS
 add_library(glance::glance_gl ALIAS glance_gl)
 set_target_properties(glance_gl PROPERTIES
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
@@ -183,7 +188,9 @@ target_include_directories(glance_gl PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(glance_gl PUBLIC glance PRIVATE PkgConfig::EPOXY)
-target_link_options(glance_gl PRIVATE "LINKER:--version-script=${CMAKE_CURRENT_SOURCE_DIR}/cmake/libglance.map")
+if(BUILD_SHARED_LIBS)
+  target_link_options(glance_gl PRIVATE "LINKER:--version-script=${CMAKE_CURRENT_SOURCE_DIR}/cmake/libglance.map")
+endif()
 add_library(glance_gl_internal STATIC $<TARGET_OBJECTS:glance_gl_objects>)
 target_include_directories(glance_gl_internal PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(glance_gl_internal PUBLIC glance_internal PkgConfig::EPOXY)
@@ -237,6 +244,28 @@ install(DIRECTORY shaders/ DESTINATION ${CMAKE_INSTALL_DATADIR}/glance/shaders) 
 install(FILES LICENSE README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
 # pkg-config: glance.pc beside the libraries (cmake/glance.pc.in), paths relative to itself.
 file(RELATIVE_PATH GLANCE_PC_TO_PREFIX /prefix/${CMAKE_INSTALL_LIBDIR}/pkgconfig /prefix)
+# A static libglance.a needs its dependencies on the consumer's link line (pkg-config --static,
+# and find_dependency in glanceConfig.cmake); a shared one hides them.
+if(BUILD_SHARED_LIBS)
+  set(GLANCE_PC_REQUIRES_PRIVATE "")
+  set(GLANCE_PC_LIBS_PRIVATE "")
+  set(GLANCE_STATIC_DEPENDENCIES "")
+else()
+  set(GLANCE_PC_REQUIRES_PRIVATE "Requires.private: tbb OpenEXR libpng libturbojpeg fmt stb tinygltf")
+  set(GLANCE_PC_LIBS_PRIVATE "Libs.private: -lembree3")
+  set(GLANCE_STATIC_DEPENDENCIES [=[
+find_dependency(embree 3)
+find_dependency(TBB)
+find_dependency(OpenEXR 3)
+find_dependency(TinyGLTF)
+find_dependency(fmt)
+find_dependency(nlohmann_json 3)
+find_dependency(PkgConfig)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)
+pkg_check_modules(TURBOJPEG REQUIRED IMPORTED_TARGET libturbojpeg)
+pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)]=])
+endif()
 configure_file(cmake/glance.pc.in ${CMAKE_CURRENT_BINARY_DIR}/glance.pc @ONLY)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/glance.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 install(EXPORT glanceTargets NAMESPACE glance:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/glance)

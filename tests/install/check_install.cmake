@@ -1,4 +1,5 @@
-# Run by ctest: cmake --install into a scratch prefix, then configure, build and run a consumer.
+# Run by ctest (and by packaging/check-static.sh with -DSTATIC=ON): cmake --install into a scratch
+# prefix, then configure, build and run a consumer.
 file(REMOVE_RECURSE ${WORK_DIR})
 set(prefix ${WORK_DIR}/prefix)
 execute_process(COMMAND ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix} RESULT_VARIABLE rc OUTPUT_QUIET)
@@ -34,7 +35,10 @@ endif()
 list(GET pc_files 0 pc_file)
 get_filename_component(pc_dir ${pc_file} DIRECTORY)
 set(ENV{PKG_CONFIG_PATH} ${pc_dir})
-execute_process(COMMAND pkg-config --cflags --libs glance OUTPUT_VARIABLE flags RESULT_VARIABLE rc OUTPUT_STRIP_TRAILING_WHITESPACE)
+if(STATIC) # libglance.a: its dependencies on the link line too
+  set(pc_static --static)
+endif()
+execute_process(COMMAND pkg-config ${pc_static} --cflags --libs glance OUTPUT_VARIABLE flags RESULT_VARIABLE rc OUTPUT_STRIP_TRAILING_WHITESPACE)
 if(rc)
   message(FATAL_ERROR "pkg-config --cflags --libs glance failed")
 endif()
