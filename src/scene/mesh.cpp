@@ -153,9 +153,11 @@ Scene load_scene(const std::string& spec, const ReadLimits& limits) {
         const std::string ext = lower_extension(spec);
         if (ext == ".obj") scene = load_obj(spec, limits);
         else if (ext == ".gltf" || ext == ".glb") scene = load_gltf(spec, limits);
-        else
+        else {
+            (void)read_user_file(spec, limits); // a missing file or a directory says so first
             throw Error(spec + ": unknown model type '" + ext +
                         "' (valid: .obj, .gltf, .glb, or a built-in: sphere, torus, teapot)");
+        }
     }
     if (scene.triangle_count() == 0 && scene.spheres.empty())
         throw Error(spec + ": nothing to render (no valid triangles)");

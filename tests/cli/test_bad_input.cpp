@@ -68,6 +68,8 @@ const BadCase kCases[] = {
     {"model_bad_gltf", "{d}/bad.gltf", "bad.gltf"},
     {"model_bad_glb", "{d}/bad.glb", "bad.glb"},
     {"model_unknown_type", "{d}/model.ply", "unknown model type"},
+    {"model_directory", "{d}", "is a directory"},
+    {"model_missing_unknown_type", "{d}/none.ply", "none.ply: cannot open"},
     // Options.
     {"size_zero", "--size 0x10", "--size"},
     {"size_garbage", "--size big", "--size"},

@@ -94,7 +94,11 @@ TEST(ObjBadInput, Errors) {
     EXPECT_NE(test::error_of([&] { glance::load_scene(dir / "empty.obj"); }).find("nothing to render"), std::string::npos);
     EXPECT_NE(test::error_of([&] { glance::load_scene(dir / "junk.obj"); }).find("junk.obj"), std::string::npos);
     EXPECT_NE(test::error_of([&] { glance::load_scene(dir / "none.obj"); }).find("cannot open"), std::string::npos);
+    test::write_bytes(dir / "model.stl", "solid x\nendsolid x\n");
     EXPECT_NE(test::error_of([&] { glance::load_scene(dir / "model.stl"); }).find("unknown model type"), std::string::npos);
+    // Whatever its name, a path that is not there or not a file says so before its type is judged.
+    EXPECT_NE(test::error_of([&] { glance::load_scene(dir / "none.stl"); }).find("none.stl: cannot open"), std::string::npos);
+    EXPECT_NE(test::error_of([&] { glance::load_scene(dir.path.string()); }).find(": is a directory"), std::string::npos);
 }
 
 TEST(Gltf, EmbeddedBufferWithNodeTransform) {
