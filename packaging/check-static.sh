@@ -4,7 +4,8 @@
 # the archives.
 #   packaging/check-static.sh BUILD_DIR
 set -euo pipefail
-build=$1 src=$(cd "$(dirname "$0")/.." && pwd)
+mkdir -p "$1"
+build=$(realpath "$1") src=$(cd "$(dirname "$0")/.." && pwd) # absolute: the consumer resolves paths elsewhere
 fail() { echo "check-static: $*" >&2; exit 1; }
 cmake -S "$src" -B "$build" -DBUILD_SHARED_LIBS=OFF -DGLANCE_WERROR=ON -DGLANCE_BUILD_TESTS=OFF -DGLANCE_BUILD_BENCH=OFF >/dev/null
 cmake --build "$build" -j2 >/dev/null
