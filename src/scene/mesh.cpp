@@ -9,7 +9,6 @@
 #include <bit>
 #include <cmath>
 #include <filesystem>
-#include <unordered_map>
 
 namespace glance {
 
@@ -43,14 +42,40 @@ struct PositionKey {
     std::uint32_t x, y, z;
     bool operator==(const PositionKey&) const = default;
 };
-struct PositionHash {
-    std::size_t operator()(const PositionKey& k) const {
-        return (std::size_t(k.x) * 73856093u) ^ (std::size_t(k.y) * 19349663u) ^ (std::size_t(k.z) * 83492791u);
-    }
-};
 PositionKey key_of(glm::vec3 p) {
     p += glm::vec3(0.0f); // −0 and +0 weld together
     return {std::bit_cast<std::uint32_t>(p.x), std::bit_cast<std::uint32_t>(p.y), std::bit_cast<std::uint32_t>(p.z)};
+}
+std::uint64_t hash_of(const PositionKey& k) {
+    std::uint64_t h = (std::uint64_t(k.x) << 32 | k.y) * 0x9E3779B97F4A7C15ull;
+    h ^= (h >> 29) ^ (std::uint64_t(k.z) * 0xC2B2AE3D27D4EB4Full);
+    return h ^ (h >> 32);
+}
+
+/// For each vertex, the first vertex at the same position (bit for bit, −0 = +0): an open-
+/// addressing table of vertex numbers, at most half full, in one allocation (a node-based map
+/// cost the dragon a third of its load time in allocations and page faults).
+std::vector<std::uint32_t> weld_by_position(const std::vector<glm::vec3>& positions) {
+    const std::size_t nv = positions.size();
+    std::vector<std::uint32_t> weld(nv);
+    const std::size_t size = std::bit_ceil(std::max<std::size_t>(16, 2 * nv));
+    std::vector<std::uint32_t> table(size, 0); // vertex + 1; 0 = empty
+    std::vector<PositionKey> keys(nv);
+    for (std::size_t i = 0; i < nv; ++i) {
+        keys[i] = key_of(positions[i]);
+        for (std::size_t s = hash_of(keys[i]) & (size - 1);; s = (s + 1) & (size - 1)) {
+            if (table[s] == 0) {
+                table[s] = std::uint32_t(i + 1);
+                weld[i] = std::uint32_t(i);
+                break;
+            }
+            if (keys[table[s] - 1] == keys[i]) {
+                weld[i] = table[s] - 1;
+                break;
+            }
+        }
+    }
+    return weld;
 }
 } // namespace
 
@@ -84,11 +109,7 @@ long long remove_degenerate_triangles(Mesh& mesh) {
 void compute_smooth_normals(Mesh& mesh, LoadReport& report) {
     report.degenerate_triangles += remove_degenerate_triangles(mesh);
     const std::size_t nv = mesh.positions.size();
-    std::unordered_map<PositionKey, std::uint32_t, PositionHash> first;
-    first.reserve(nv);
-    std::vector<std::uint32_t> weld(nv);
-    for (std::size_t i = 0; i < nv; ++i)
-        weld[i] = first.try_emplace(key_of(mesh.positions[i]), std::uint32_t(i)).first->second;
+    const std::vector<std::uint32_t> weld = weld_by_position(mesh.positions);
     std::vector<glm::vec3> acc(nv, glm::vec3(0.0f));
     for (std::size_t t = 0; t < mesh.indices.size(); t += 3) {
         const std::uint32_t a = mesh.indices[t], b = mesh.indices[t + 1], c = mesh.indices[t + 2];

@@ -16,6 +16,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <string_view>
 #include <system_error>
 #include <utility>
@@ -72,16 +73,22 @@ struct Shape {
     std::size_t first_face, first_corner; // first_corner counts corners, for reserving
 };
 
-/// Corners in fixed blocks (no reallocation, no copying as the file grows). A face never straddles
-/// two blocks: it starts a new block when fewer than kMaxPolygon slots are left, a rule the reader
-/// repeats.
-constexpr std::size_t kBlock = std::size_t(1) << 16;
+/// Corners in blocks (no reallocation, no copying as the file grows). A face never straddles two
+/// blocks: it starts a new block when fewer than kMaxPolygon slots are left, a rule the reader
+/// repeats. Blocks double from 64 Ki corners to 4 MiB each: a small model touches little memory,
+/// and a big one gets blocks large enough for huge pages (app/huge_pages.cpp).
+constexpr std::size_t kFirstBlock = std::size_t(1) << 16;
+constexpr std::size_t kLargestBlock = (std::size_t(4) << 20) / sizeof(Corner);
+std::size_t block_size(std::size_t block) {
+    return block >= 6 ? kLargestBlock : std::min(kFirstBlock << block, kLargestBlock);
+}
 class CornerStore {
   public:
     /// Room for kMaxPolygon corners of the next face.
     Corner* next_face() {
-        if (kBlock - used_ < kMaxPolygon) {
-            blocks_.emplace_back(new Corner[kBlock]);
+        if (size_ - used_ < kMaxPolygon) {
+            size_ = block_size(blocks_.size());
+            blocks_.emplace_back(new Corner[size_]);
             used_ = 0;
         }
         return blocks_.back().get() + used_;
@@ -91,14 +98,14 @@ class CornerStore {
 
   private:
     std::vector<std::unique_ptr<Corner[]>> blocks_;
-    std::size_t used_ = kBlock;
+    std::size_t size_ = 0, used_ = 0;
 };
 class CornerReader {
   public:
     explicit CornerReader(const CornerStore& store) : store_(store) {}
     const Corner* next_face(std::size_t n) {
-        if (kBlock - used_ < kMaxPolygon) {
-            ++block_;
+        if (size_ - used_ < kMaxPolygon) {
+            size_ = block_size(++block_);
             used_ = 0;
         }
         const Corner* c = store_.block(block_) + used_;
@@ -108,7 +115,7 @@ class CornerReader {
 
   private:
     const CornerStore& store_;
-    std::size_t block_ = std::size_t(-1), used_ = kBlock;
+    std::size_t block_ = std::size_t(-1), size_ = 0, used_ = 0;
 };
 
 /// Pass 1: the text into positions, normals, texture coordinates and faces (corners resolved to
@@ -546,15 +553,10 @@ class Triangulator {
 
 } // namespace
 
-Scene load_obj(const std::string& path, const ReadLimits& limits) {
-    const std::vector<unsigned char> bytes = read_user_file(path, limits);
-    return parse_obj(std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()), path);
-}
-
-Scene parse_obj(std::string_view text, const std::string& path) {
-    Parser obj(text, path);
-    obj.run();
-
+namespace {
+/// Pass 2: the parsed faces into meshes (welded per (v, vn), polygons triangulated, normals
+/// checked or computed).
+Scene build_meshes(const Parser& obj) {
     Scene scene;
     Welder welder(obj.positions.size());
     Triangulator triangulator;
@@ -631,6 +633,23 @@ Scene parse_obj(std::string_view text, const std::string& path) {
         if (!mesh.indices.empty()) scene.meshes.push_back(std::move(mesh));
     }
     return scene;
+}
+} // namespace
+
+Scene load_obj(const std::string& path, const ReadLimits& limits) {
+    std::optional<Parser> obj;
+    {
+        const std::vector<unsigned char> bytes = read_user_file(path, limits);
+        obj.emplace(std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()), path);
+        obj->run();
+    } // the text is freed before the meshes are built: the peak holds one of them, not both
+    return build_meshes(*obj);
+}
+
+Scene parse_obj(std::string_view text, const std::string& path) {
+    Parser obj(text, path);
+    obj.run();
+    return build_meshes(obj);
 }
 
 } // namespace glance
