@@ -140,9 +140,9 @@ add_library(glance_cli STATIC
 )
 target_include_directories(glance_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_options(glance_cli PRIVATE ${GLANCE_WARNINGS})
-target_link_libraries(glance_cli PUBLIC glance CLI11::CLI11 fmt::fmt)
+target_link_libraries(glance_cli PUBLIC glance CLI11::CLI11 fmt::fmt PRIVATE TBB::tbb) # TBB: the inputs load side by side
 
-add_executable(glance_program app/main.cpp)
+add_executable(glance_program app/main.cpp app/huge_pages.cpp)
 set_target_properties(glance_program PROPERTIES OUTPUT_NAME glance)
 # Installed anywhere but a system prefix, the program finds its libraries beside it; in /usr
 # (the Debian package) the dynamic linker does, and Debian policy wants no RUNPATH there.

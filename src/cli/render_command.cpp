@@ -15,10 +15,17 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <malloc.h>
 #include <filesystem>
 #include <limits>
 #include <sstream>
+#include <exception>
+#include <optional>
+#include <string_view>
 #include <unistd.h>
+
+#include <tbb/task_arena.h>
+#include <tbb/task_group.h>
 
 namespace glance::cli {
 
@@ -162,6 +169,61 @@ class Stopwatch {
     std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
 };
 
+/// The model (with its BVH for the CPU backend) and the map, loaded side by side in the run's
+/// arena (--threads): they are independent, and each is mostly one thread's work (parsing the
+/// model's text; decoding the map, searching its light, projecting its SH) while the BVH build,
+/// which is parallel, overlaps the map's tail. Errors come out in the serial order, the model's
+/// first, whichever failed first. Not movable: accel refers to scene.
+struct Inputs {
+    std::optional<Scene> scene;
+    std::optional<SceneAccel> accel;
+    std::optional<Environment> env;
+    double model_s = 0, bvh_s = 0, env_s = 0; ///< each stage's own wall time
+
+    Inputs(const RenderArgs& a, const RenderJob& job, EnvRange range, bool build_bvh) {
+        const int threads = job.settings.runtime.threads; // checked by ValidSettings before
+        std::exception_ptr model_error, env_error;
+        tbb::task_arena arena(threads > 0 ? threads : tbb::task_arena::automatic);
+        arena.execute([&] {
+            tbb::task_group group;
+            group.run([&] {
+                try {
+                    Stopwatch clock;
+                    env.emplace(load_environment(a.env, range, job.env_rotate, job.settings.film.limits, job.read));
+                    env_s = clock.lap();
+                } catch (...) {
+                    env_error = std::current_exception();
+                }
+            });
+            try {
+                Stopwatch clock;
+                scene.emplace(load_scene(a.model, job.read));
+                model_s = clock.lap();
+                if (build_bvh) {
+                    accel.emplace(*scene, threads);
+                    bvh_s = clock.lap();
+                }
+            } catch (...) {
+                model_error = std::current_exception();
+            }
+            group.wait();
+        });
+        if (model_error) std::rethrow_exception(model_error);
+        if (env_error) std::rethrow_exception(env_error);
+        // The loaders' scratch (the model's text, the parser's arrays, the map's file) is freed
+        // but partly kept by malloc in the middle of its heap; handed back, the render's image
+        // takes its place instead of adding to it (the bunny's peak: 43 MiB without, 39 with).
+        malloc_trim(0);
+    }
+    void release() {
+        accel.reset();
+        env.reset();
+        scene.reset();
+    }
+    Inputs(const Inputs&) = delete;
+    Inputs& operator=(const Inputs&) = delete;
+};
+
 // -o -: the whole encoded image at once, after the render, so a failed render writes nothing.
 void write_stdout(const std::vector<unsigned char>& bytes) {
     if (std::fwrite(bytes.data(), 1, bytes.size(), stdout) != bytes.size() || std::fflush(stdout) != 0)
@@ -192,22 +254,19 @@ int do_render(const RenderArgs& a) {
                                : a.trace_only ? format_from_path(a.output)
                                               : check_output_image(a.output, a, job);
     stages.emplace_back("setup", clock.lap());
-    const Scene scene = load_scene(a.model, job.read);
-    stages.emplace_back("load_model", clock.lap());
-    const Environment env = load_environment(a.env, job.range, job.env_rotate, job.settings.film.limits, job.read);
-    stages.emplace_back("load_env", clock.lap());
+    Inputs in(a, job, job.range, !gl);
+    const double loading = clock.lap(); // the three stages below overlap: their sum can exceed it
+    stages.emplace_back("load_model", in.model_s);
+    stages.emplace_back("load_env", in.env_s);
+    if (!gl) stages.emplace_back("bvh", in.bvh_s);
+    const Scene& scene = *in.scene;
+    const Environment& env = *in.env;
     report_loading(a, scene, env);
     place_camera(settings, job, scene);
     Progress progress(!a.quiet);
     settings.set_progress([&progress](int done, int total) { progress(done, total); });
-    Image img;
-    if (gl) {
-        img = render_gl(scene, env, settings);
-    } else {
-        const SceneAccel accel(scene, job.settings.runtime.threads);
-        stages.emplace_back("bvh", clock.lap());
-        img = render(accel, env, settings);
-    }
+    Image img = gl ? render_gl(scene, env, settings) : render(*in.accel, env, settings);
+    in.release(); // before encoding: the peak holds the image and its encoding, not the inputs too
     stages.emplace_back(a.trace_only ? "trace" : "render", clock.lap());
     if (!a.trace_only) {
         const std::vector<unsigned char> bytes = encode_image(format, img, job.output);
@@ -218,11 +277,14 @@ int do_render(const RenderArgs& a) {
     }
     if (a.timings) {
         std::string line = "{";
-        double total = 0;
+        double total = loading;
         for (const auto& [name, s] : stages) {
             line += fmt::format("\"{}\": {}, ", name, json_number(s, 6, true));
-            total += s;
+            const bool overlapped = std::string_view(name) == "load_model" || std::string_view(name) == "load_env" ||
+                                    std::string_view(name) == "bvh";
+            if (!overlapped) total += s;
         }
+        line += fmt::format("\"loading\": {}, ", json_number(loading, 6, true));
         fmt::print(stderr, "timings: {}\"total\": {}, \"megapixels\": {}}}\n", line, json_number(total, 6, true),
                    json_number(double(job.settings.film.width) * job.settings.film.height / 1e6, 6, true));
     }
@@ -282,11 +344,12 @@ int do_compare(const RenderArgs& a, const std::string& extra) {
     }
     check_writable(a.output);
     check_not_an_input(a.output, {a.model, a.env});
-    const Scene scene = load_scene(a.model, job.read);
-    const Environment hdr = load_environment(a.env, EnvRange::Hdr, job.env_rotate, job.settings.film.limits, job.read);
+    const Inputs in(a, job, EnvRange::Hdr, true);
+    const Scene& scene = *in.scene;
+    const Environment& hdr = *in.env;
+    const SceneAccel& accel = *in.accel;
     const Environment ldr = hdr.to_ldr();
     report_loading(a, scene, hdr);
-    const SceneAccel accel(scene, job.settings.runtime.threads);
 
     const int pw = job.settings.film.width, ph = job.settings.film.height, label_h = std::max(20, ph / 16);
     const int n = int(panels.size()), cols = n <= 4 ? std::min(n, 2) : 3, rows = (n + cols - 1) / cols;

@@ -147,6 +147,25 @@ TEST(CliBadInput, UnwritableOutputIsRefusedBeforeRendering) {
     EXPECT_EQ(d.file_count(), 0u);
 }
 
+// The model and the map load side by side; when both are bad the message is still the model's,
+// as it was when they loaded one after the other, whichever fails first (the map here fails at
+// once, the model after parsing a thousand lines). Both commands that load both.
+TEST(CliBadInput, BothInputsBadReportsTheModelFirst) {
+    test::ScratchDir d;
+    prepare_bad_files(d);
+    std::string late_error;
+    for (int i = 0; i < 1000; ++i) late_error += "v 0 0 " + std::to_string(i) + "\n";
+    test::write_bytes(d / "late.obj", late_error + "f 1 2 9999\n");
+    for (const std::string command : {"render", "compare"}) {
+        const auto r = test::run_glance(command + " '" + (d / "late.obj") + "' --env '" + (d / "text.hdr") +
+                                        "' --size 8x8 -q -o '" + (d / "out.png") + "'");
+        EXPECT_EQ(r.status, 1) << command;
+        EXPECT_NE(r.err.find("late.obj:1001:"), std::string::npos) << command << ": " << r.err;
+        EXPECT_EQ(r.err.find("text.hdr"), std::string::npos) << command << ": " << r.err;
+        EXPECT_FALSE(std::filesystem::exists(d / "out.png"));
+    }
+}
+
 TEST(CliBadInput, InfoOnBadFiles) {
     test::ScratchDir d;
     prepare_bad_files(d);
