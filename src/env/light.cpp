@@ -16,9 +16,12 @@
 #include "light_search.h"
 
 #include <glm/glm.hpp>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 
 namespace glance::detail {
@@ -28,15 +31,25 @@ constexpr float kRegionThreshold = 0.05f; // of the blurred peak
 constexpr float kRegionRadiusDeg = 10.0f;
 constexpr double kBinomial[5] = {1, 4, 6, 4, 1};
 
+// Every loop over the map's rows below runs in parallel (in the caller's TBB arena) where each
+// row's result is its own; sums across rows are then taken serially in row order, so the results
+// are the same bits on any number of threads as on one.
+template <class Body> void for_each_row(int h, const Body& body) {
+    tbb::parallel_for(tbb::blocked_range<int>(0, h), [&](const tbb::blocked_range<int>& rows) {
+        for (int j = rows.begin(); j < rows.end(); ++j) body(j);
+    });
+}
+
 } // namespace
 
 std::vector<float> luminance_of(const Image& map) {
     std::vector<float> y(std::size_t(map.width) * map.height);
-    for (int j = 0; j < map.height; ++j)
+    for_each_row(map.height, [&](int j) {
         for (int i = 0; i < map.width; ++i) {
             const float* p = map.at(i, j);
             y[std::size_t(j) * map.width + i] = luminance(p[0], p[1], p[2]);
         }
+    });
     return y;
 }
 
@@ -50,15 +63,25 @@ LightRegion find_light(const Image& map, const std::vector<float>& y) {
     // are kept in float (half the memory of a large map) and are at most 16 × kMaxRadiance, far
     // inside float's range; the vertical pass and every sum below are in double.
     std::vector<float> hx(y.size());
-    for (int j = 0; j < h; ++j)
-        for (int i = 0; i < w; ++i) {
+    for_each_row(h, [&](int j) {
+        const float* row = &y[std::size_t(j) * w];
+        const auto blur = [&](int i, auto column) {
             double acc = 0.0;
-            for (int di = -2; di <= 2; ++di) acc += kBinomial[di + 2] * y[std::size_t(j) * w + ((i + di) % w + w) % w];
+            for (int di = -2; di <= 2; ++di) acc += kBinomial[di + 2] * row[column(i + di)];
             hx[std::size_t(j) * w + i] = float(acc);
+        };
+        const auto wrapped = [w](int i) { return (i % w + w) % w; };
+        const auto inside = [](int i) { return i; };
+        for (int i = 0; i < w; ++i) {
+            if (i == 2 && w > 4) i = w - 2; // the interior is done below, without the modulo
+            blur(i, wrapped);
         }
-    double best = -1.0;
-    int px = 0, py = 0;
-    for (int j = 0; j < h; ++j) {
+        for (int i = 2; i < w - 2; ++i) blur(i, inside);
+    });
+    // The vertical pass, each row's first maximum; then the first row holding the largest.
+    std::vector<double> row_best(h, -1.0);
+    std::vector<int> row_px(h, 0);
+    for_each_row(h, [&](int j) {
         double den = 0.0;
         int rows[5];
         double weight[5];
@@ -71,13 +94,20 @@ LightRegion find_light(const Image& map, const std::vector<float>& y) {
             double num = 0.0;
             for (int k = 0; k < 5; ++k) num += weight[k] * hx[std::size_t(rows[k]) * w + i];
             const double yb = num / den;
-            if (yb > best) {
-                best = yb;
-                px = i;
-                py = j;
+            if (yb > row_best[j]) {
+                row_best[j] = yb;
+                row_px[j] = i;
             }
         }
-    }
+    });
+    double best = -1.0;
+    int px = 0, py = 0;
+    for (int j = 0; j < h; ++j)
+        if (row_best[j] > best) {
+            best = row_best[j];
+            px = row_px[j];
+            py = j;
+        }
 
     // Step 4: flood fill from the peak.
     LightRegion out;
@@ -131,26 +161,39 @@ EnvStats measure(const Image& map, const std::vector<float>& y, const std::vecto
     constexpr int kBins = 8192;
     const double lo = std::log2(double(min_positive)), hi = std::log2(double(std::max(s.max_luminance, min_positive)));
     const double span = std::max(hi - lo, 1e-6);
+    // Each texel's bin in parallel (kInLight, kZero or 0..kBins-1), then the sums in texel order.
+    constexpr std::int16_t kInLight = -1, kZero = -2;
+    std::vector<std::int16_t> bins(y.size());
+    for_each_row(h, [&](int j) {
+        for (int i = 0; i < w; ++i) {
+            const std::size_t k = std::size_t(j) * w + i;
+            if (mask[k])
+                bins[k] = kInLight;
+            else if (!(y[k] > 0.0f))
+                bins[k] = kZero;
+            else // clamped in double before the conversion to int (a value past int's range is UB)
+                bins[k] =
+                    std::int16_t(std::clamp((std::log2(double(y[k])) - lo) / span * kBins, 0.0, double(kBins - 1)));
+        }
+    });
     std::vector<double> hist(kBins, 0.0);
     double zero = 0.0, total = 0.0;
     for (int j = 0; j < h; ++j) {
         const double om = texel_solid_angle(j, w, h);
         for (int i = 0; i < w; ++i) {
-            const std::size_t k = std::size_t(j) * w + i;
-            if (mask[k]) continue;
+            const std::int16_t bin = bins[std::size_t(j) * w + i];
+            if (bin == kInLight) continue;
             total += om;
-            if (!(y[k] > 0.0f)) {
+            if (bin == kZero)
                 zero += om;
-                continue;
-            }
-            // Clamped in double before the conversion to int (a value past int's range is UB).
-            const double bin = std::clamp((std::log2(double(y[k])) - lo) / span * kBins, 0.0, double(kBins - 1));
-            hist[int(bin)] += om;
+            else
+                hist[bin] += om;
         }
     }
     s.sky_level = s.max_luminance;
     double acc = zero;
-    if (acc >= 0.95 * total) s.sky_level = 0.0f;
+    if (acc >= 0.95 * total)
+        s.sky_level = 0.0f;
     else
         for (int b = 0; b < kBins; ++b) {
             acc += hist[b];

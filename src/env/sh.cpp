@@ -3,6 +3,8 @@
 #include "light_search.h"
 
 #include <glm/glm.hpp>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <cmath>
@@ -22,20 +24,28 @@ IrradianceSH project_sh(const Image& map, const std::vector<std::uint8_t>& mask)
         cos_phi[i] = float(std::cos(phi));
         sin_phi[i] = float(std::sin(phi));
     }
+    // Each row's sums in parallel, then the rows added in order: the same bits on any number of
+    // threads.
+    std::vector<std::array<glm::dvec3, 9>> rows(h);
+    tbb::parallel_for(tbb::blocked_range<int>(0, h), [&](const tbb::blocked_range<int>& range) {
+        for (int j = range.begin(); j < range.end(); ++j) {
+            const double theta = (double(j) + 0.5) / h * std::numbers::pi;
+            const float st = float(std::sin(theta)), ct = float(std::cos(theta));
+            std::array<glm::dvec3, 9> row{};
+            for (int i = 0; i < w; ++i) {
+                if (mask[std::size_t(j) * w + i]) continue;
+                const float* p = map.at(i, j);
+                const glm::dvec3 l(p[0], p[1], p[2]);
+                const std::array<float, 9> y = sh_basis({st * cos_phi[i], ct, st * sin_phi[i]});
+                for (int k = 0; k < 9; ++k) row[k] += double(y[k]) * l;
+            }
+            rows[j] = row;
+        }
+    });
     std::array<glm::dvec3, 9> acc{};
     for (int j = 0; j < h; ++j) {
-        const double theta = (double(j) + 0.5) / h * std::numbers::pi;
-        const float st = float(std::sin(theta)), ct = float(std::cos(theta));
         const double om = texel_solid_angle(j, w, h);
-        std::array<glm::dvec3, 9> row{};
-        for (int i = 0; i < w; ++i) {
-            if (mask[std::size_t(j) * w + i]) continue;
-            const float* p = map.at(i, j);
-            const glm::dvec3 l(p[0], p[1], p[2]);
-            const std::array<float, 9> y = sh_basis({st * cos_phi[i], ct, st * sin_phi[i]});
-            for (int k = 0; k < 9; ++k) row[k] += double(y[k]) * l;
-        }
-        for (int k = 0; k < 9; ++k) acc[k] += om * row[k];
+        for (int k = 0; k < 9; ++k) acc[k] += om * rows[j][k];
     }
     IrradianceSH sh;
     for (int k = 0; k < 9; ++k) sh.coeffs[k] = glm::vec3(acc[k]);
