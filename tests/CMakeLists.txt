@@ -30,6 +30,7 @@ glance_test(test_io io/test_file_access.cpp)
 glance_test(test_fresnel fresnel/test_fresnel.cpp fresnel/test_fresnel_range.cpp fresnel/test_fresnel_model.cpp fresnel/test_simd.cpp)
 glance_test(test_image LINK glance_internal image/test_image.cpp image/test_exr_metadata.cpp image/test_finite_image.cpp image/test_writer.cpp image/test_allocation.cpp)
 glance_test(test_env env/test_env.cpp env/test_env_finite.cpp)
+target_link_libraries(test_env PRIVATE TBB::tbb) # one-thread arenas: the analysis is the same on any number
 glance_test(test_scene scene/test_scene.cpp scene/test_obj.cpp scene/test_gltf.cpp)
 glance_test(test_render render/test_render.cpp render/test_analytic_sphere.cpp)
 glance_test(test_cli LINK glance_cli cli/test_parse.cpp cli/test_bad_input.cpp cli/test_interrupt.cpp

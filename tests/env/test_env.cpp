@@ -6,7 +6,10 @@
 #include <glm/glm.hpp>
 #include <gtest/gtest.h>
 
+#include <tbb/task_arena.h>
+
 #include <cmath>
+#include <optional>
 #include <limits>
 #include <numbers>
 #include <set>
@@ -101,6 +104,28 @@ TEST(EnvLookup, RotatedEqualsConstructingTurned) {
         }
     }
     EXPECT_THROW((void)plain.rotated(std::numeric_limits<float>::infinity()), glance::Error);
+}
+
+// The map's analysis runs over rows in parallel and sums across rows in row order: one thread
+// and all threads give the same bits (a sum reordered by the scheduler would not, in general).
+TEST(EnvLight, AnalysisIsTheSameOnOneThreadAsOnAll) {
+    Image img = glance::make_default_environment(512);
+    for (std::size_t k = 0; k < img.pixels.size(); k += 7) img.pixels[k] *= 1.0f + float(k % 13) / 5.0f; // texture
+    std::optional<Environment> one;
+    tbb::task_arena(1).execute([&] { one.emplace(img); });
+    const Environment all(img);
+    for (int c = 0; c < 3; ++c) {
+        EXPECT_EQ(one->light().direction[c], all.light().direction[c]);
+        EXPECT_EQ(one->light().irradiance[c], all.light().irradiance[c]);
+        for (int k = 0; k < 9; ++k) EXPECT_EQ(one->ambient_sh().coeffs[k][c], all.ambient_sh().coeffs[k][c]) << k;
+    }
+    EXPECT_EQ(one->stats().sky_level, all.stats().sky_level);
+    EXPECT_EQ(one->stats().dynamic_range_stops, all.stats().dynamic_range_stops);
+    EXPECT_GT(all.ambient_sh().coeffs[0].x, 0.0f);
+    // And the default map itself, generated over rows in parallel.
+    Image in_one;
+    tbb::task_arena(1).execute([&] { in_one = glance::make_default_environment(512); });
+    EXPECT_EQ(in_one.pixels, glance::make_default_environment(512).pixels);
 }
 
 TEST(EnvLight, FindsTheDiskNotTheHotPixel) {
