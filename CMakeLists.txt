@@ -33,6 +33,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)
 pkg_check_modules(TURBOJPEG REQUIRED IMPORTED_TARGET libturbojpeg)
+pkg_check_modules(DEFLATE REQUIRED IMPORTED_TARGET libdeflate) # PNG output (src/image/png_writer.cpp)
 
 set(GLANCE_WARNINGS -Wall -Wextra -Wpedantic -Wshadow)
 # glance never reads errno or floating-point exception flags; without these promises the
@@ -66,6 +67,7 @@ add_library(glance_objects OBJECT
   src/image/radiance_hdr.cpp
   src/image/pfm.cpp
   src/image/ldr.cpp
+  src/image/png_writer.cpp
   src/image/exr.cpp
   src/image/tonemap.cpp
   src/image/atomic_file.cpp
@@ -94,7 +96,7 @@ target_include_directories(glance_objects PUBLIC
 target_include_directories(glance_objects PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src) # "io/checked.h"
 target_compile_definitions(glance_objects PUBLIC GLM_FORCE_XYZW_ONLY)
 target_compile_options(glance_objects PRIVATE ${GLANCE_WARNINGS})
-set(GLANCE_PRIVATE_DEPS embree TBB::tbb OpenEXR::OpenEXR OpenEXR::OpenEXRCore PkgConfig::PNG PkgConfig::TURBOJPEG fmt::fmt
+set(GLANCE_PRIVATE_DEPS embree TBB::tbb OpenEXR::OpenEXR OpenEXR::OpenEXRCore PkgConfig::PNG PkgConfig::TURBOJPEG PkgConfig::DEFLATE fmt::fmt
     nlohmann_json::nlohmann_json)
 target_link_libraries(glance_objects PUBLIC glm::glm PRIVATE ${GLANCE_PRIVATE_DEPS})
 if(GLANCE_FUZZ)
@@ -251,7 +253,7 @@ if(BUILD_SHARED_LIBS)
   set(GLANCE_PC_LIBS_PRIVATE "")
   set(GLANCE_STATIC_DEPENDENCIES "")
 else()
-  set(GLANCE_PC_REQUIRES_PRIVATE "Requires.private: tbb OpenEXR libpng libturbojpeg fmt stb tinygltf")
+  set(GLANCE_PC_REQUIRES_PRIVATE "Requires.private: tbb OpenEXR libpng libturbojpeg libdeflate fmt stb tinygltf")
   set(GLANCE_PC_LIBS_PRIVATE "Libs.private: -lembree3")
   set(GLANCE_STATIC_DEPENDENCIES [=[
 find_dependency(embree 3)
@@ -264,6 +266,7 @@ find_dependency(PkgConfig)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)
 pkg_check_modules(TURBOJPEG REQUIRED IMPORTED_TARGET libturbojpeg)
+pkg_check_modules(DEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)]=])
 endif()
 configure_file(cmake/glance.pc.in ${CMAKE_CURRENT_BINARY_DIR}/glance.pc @ONLY)

@@ -7,6 +7,7 @@ packages=(
   libembree-dev libtbb-dev          # ray casting, parallelism
   libstb-dev libopenexr-dev         # PNG/.hdr writing, EXR
   libpng-dev libturbojpeg0-dev      # PNG and JPEG decoding (hardened decoders)
+  libdeflate-dev                    # PNG output's compression
   libtinygltf-dev nlohmann-json3-dev  # glTF (and JSON in tests)
   libglm-dev libcli11-dev libfmt-dev
   libgtest-dev libbenchmark-dev libtinyxml2-dev   # tests (tinyxml2 checks the SVG plots)

@@ -5,6 +5,8 @@
 #include "glance/file_access.h"
 
 #include <stb_image_write.h>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <array>
@@ -42,17 +44,23 @@ std::vector<unsigned char> encode_png(const Image& image, const WriteOptions& op
     // steepest at 0 (12.92 · 255 codes per unit), where a step of 2^-16 is 0.05 of a code.
     constexpr int kSteps = 1 << 16;
     const float scale = std::exp2(options.exposure);
+    // Both loops in parallel (each value is its own): the same bytes on any number of threads.
     std::vector<unsigned char> to_code(kSteps + 1);
-    for (int i = 0; i <= kSteps; ++i) to_code[i] = static_cast<unsigned char>(std::lround(linear_to_srgb(float(i) / kSteps) * 255.0f));
+    tbb::parallel_for(tbb::blocked_range<int>(0, kSteps + 1), [&](const tbb::blocked_range<int>& r) {
+        for (int i = r.begin(); i < r.end(); ++i)
+            to_code[i] = static_cast<unsigned char>(std::lround(linear_to_srgb(float(i) / kSteps) * 255.0f));
+    });
     std::vector<unsigned char> rgba(image.pixels.size());
-    for (std::size_t i = 0; i < rgba.size(); ++i) {
-        const bool alpha = image.channels == 4 && i % 4 == 3;
-        const float v = alpha ? image.pixels[i] : tone_map(image.pixels[i] * scale, options.tone_map);
-        // Into [0, 1] before rounding, NaN to 0 (std::clamp passes NaN through, and lround(NaN)
-        // is an index of 2^63): the table index is always in [0, kSteps].
-        const float unit = v > 0.0f ? std::min(v, 1.0f) : 0.0f;
-        rgba[i] = to_code[std::size_t(std::lround(unit * float(kSteps)))];
-    }
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, rgba.size(), 1 << 14), [&](const tbb::blocked_range<std::size_t>& r) {
+        for (std::size_t i = r.begin(); i < r.end(); ++i) {
+            const bool alpha = image.channels == 4 && i % 4 == 3;
+            const float v = alpha ? image.pixels[i] : tone_map(image.pixels[i] * scale, options.tone_map);
+            // Into [0, 1] before rounding, NaN to 0 (std::clamp passes NaN through, and lround(NaN)
+            // is an index of 2^63): the table index is always in [0, kSteps].
+            const float unit = v > 0.0f ? std::min(v, 1.0f) : 0.0f;
+            rgba[i] = to_code[std::size_t(std::lround(unit * float(kSteps)))];
+        }
+    });
     return detail::encode_png8(rgba, image.width, image.height, image.channels, options.comment);
 }
 

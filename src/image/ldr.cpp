@@ -1,4 +1,5 @@
-// 8-bit inputs: PNG through libpng's simplified API, JPEG through libjpeg-turbo's TurboJPEG API.
+// 8-bit inputs: PNG through libpng's simplified API, JPEG through libjpeg-turbo's TurboJPEG API
+// (PNG output: png_writer.cpp).
 //
 // Why not stb_image here: its decoders are not hardened against hostile files. Fuzzing glance
 // found an out-of-bounds read in stb_image's JPEG Huffman decoder within seconds (the input is
@@ -53,51 +54,6 @@ Image decode_png(const std::string& path, const std::vector<unsigned char>& byte
     if (!png_image_finish_read(&png, nullptr, pixels.data(), 0, nullptr))
         throw Error(path + ": corrupt PNG (" + png.message + ")");
     return to_linear(pixels.data(), int(png.width), int(png.height), alpha ? 4 : 3);
-}
-
-std::vector<unsigned char> encode_png8(const std::vector<unsigned char>& pixels, int width, int height, int channels,
-                                       const std::string& comment) {
-    const std::string text = stored_comment(comment);
-    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
-    png_infop info = png ? png_create_info_struct(png) : nullptr;
-    if (!info) {
-        png_destroy_write_struct(&png, nullptr);
-        throw Error("cannot start the PNG encoder");
-    }
-    std::vector<unsigned char> out;
-    std::vector<png_bytep> rows(static_cast<std::size_t>(height));
-    for (int y = 0; y < height; ++y)
-        rows[y] = const_cast<png_bytep>(pixels.data() + std::size_t(y) * width * channels);
-    if (setjmp(png_jmpbuf(png))) { // libpng reports errors by longjmp
-        png_destroy_write_struct(&png, &info);
-        throw Error("cannot encode PNG");
-    }
-    png_set_write_fn(
-        png, &out,
-        [](png_structp p, png_bytep data, png_size_t n) {
-            auto* o = static_cast<std::vector<unsigned char>*>(png_get_io_ptr(p));
-            o->insert(o->end(), data, data + n);
-        },
-        nullptr);
-    png_set_IHDR(png, info, png_uint_32(width), png_uint_32(height), 8, channels == 4 ? PNG_COLOR_TYPE_RGBA : PNG_COLOR_TYPE_RGB,
-                 PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-    png_set_sRGB_gAMA_and_cHRM(png, info, PNG_sRGB_INTENT_PERCEPTUAL);
-    png_text chunk{};
-    if (!text.empty()) {
-        chunk.compression = PNG_TEXT_COMPRESSION_NONE;
-        chunk.key = const_cast<char*>("Comment");
-        chunk.text = const_cast<char*>(text.c_str());
-        chunk.text_length = text.size();
-        png_set_text(png, info, &chunk, 1);
-    }
-    // zlib level 1 with the "up" filter: on the standard bunny render 1.04 MB in 0.057 s, against
-    // 0.96 MB in 0.10 s at level 3 and 1.23 MB in 0.31 s from stb_image_write (bench/README.md).
-    png_set_compression_level(png, 1);
-    png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_UP);
-    png_set_rows(png, info, rows.data());
-    png_write_png(png, info, PNG_TRANSFORM_IDENTITY, nullptr);
-    png_destroy_write_struct(&png, &info);
-    return out;
 }
 
 Image decode_jpeg(const std::string& path, const std::vector<unsigned char>& bytes, const ImageLimits& limits) {
