@@ -124,7 +124,11 @@ glm::vec3 Environment::radiance(glm::vec3 world_dir) const {
     const float fx = std::floor(x), fy = std::floor(y);
     const float tx = x - fx, ty = y - fy;
     const int w = map_.width, h = map_.height;
-    const int x0 = ((int(fx) % w) + w) % w, x1 = (x0 + 1) % w;
+    // u is in [0, 1], so fx is in [-1, w - 1]: a wrap by one period, without integer division
+    // (three divisions were a tenth of a lookup); anything else, as NaN's index, by the modulo.
+    const int ix = int(fx);
+    const int x0 = ix >= 0 && ix < w ? ix : ix == -1 ? w - 1 : ((ix % w) + w) % w;
+    const int x1 = x0 + 1 == w ? 0 : x0 + 1;
     const int y0 = std::clamp(int(fy), 0, h - 1), y1 = std::clamp(int(fy) + 1, 0, h - 1);
     const auto texel = [&](int i, int j) {
         const float* p = map_.at(i, j);

@@ -81,9 +81,17 @@ std::vector<unsigned char> encode_radiance_hdr(const Image& image, float scale);
 Image decode_pfm(const std::string& path, const std::vector<unsigned char>& bytes, const ImageLimits& limits);
 std::vector<unsigned char> encode_pfm(const Image& image, float scale);
 
-/// 8-bit RGB(A) rows to PNG bytes (libpng, fast zlib level: renders are large and short-lived).
+/// 8-bit RGB(A) pixels to PNG bytes (png_writer.cpp; libdeflate's fastest level: renders are
+/// large and short-lived).
 std::vector<unsigned char> encode_png8(const std::vector<unsigned char>& pixels, int width, int height, int channels,
                                        const std::string& comment = {});
+/// The same from rows that each start with one spare byte (height × (1 + width × channels)),
+/// filtered in place and compressed into the file: no copy of the image beside it.
+std::vector<unsigned char> encode_png_rows(std::vector<unsigned char> rows, int width, int height, int channels,
+                                           const std::string& comment = {});
+/// An image to PNG as write_image writes it (exposure, tone map, sRGB); display_values: the
+/// values are already sRGB-encoded in [0, 1] (a canvas), decoded on the way rather than in a copy.
+std::vector<unsigned char> encode_png(const Image& image, const WriteOptions& options, bool display_values = false);
 Image decode_png(const std::string& path, const std::vector<unsigned char>& bytes, const ImageLimits& limits);
 Image decode_jpeg(const std::string& path, const std::vector<unsigned char>& bytes, const ImageLimits& limits);
 Image decode_exr(const std::string& path, const std::vector<unsigned char>& bytes, const ImageLimits& limits);

@@ -39,7 +39,9 @@ bool starts_with(const std::vector<unsigned char>& b, std::string_view magic) {
     return b.size() >= magic.size() && std::memcmp(b.data(), magic.data(), magic.size()) == 0;
 }
 
-std::vector<unsigned char> encode_png(const Image& image, const WriteOptions& options) {
+} // namespace
+
+std::vector<unsigned char> detail::encode_png(const Image& image, const WriteOptions& options, bool display_values) {
     // sRGB encoding through a 2^16-entry table over [0, 1] after the tone map: the curve is
     // steepest at 0 (12.92 · 255 codes per unit), where a step of 2^-16 is 0.05 of a code.
     constexpr int kSteps = 1 << 16;
@@ -50,21 +52,27 @@ std::vector<unsigned char> encode_png(const Image& image, const WriteOptions& op
         for (int i = r.begin(); i < r.end(); ++i)
             to_code[i] = static_cast<unsigned char>(std::lround(linear_to_srgb(float(i) / kSteps) * 255.0f));
     });
-    std::vector<unsigned char> rgba(image.pixels.size());
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, rgba.size(), 1 << 14), [&](const tbb::blocked_range<std::size_t>& r) {
-        for (std::size_t i = r.begin(); i < r.end(); ++i) {
-            const bool alpha = image.channels == 4 && i % 4 == 3;
-            const float v = alpha ? image.pixels[i] : tone_map(image.pixels[i] * scale, options.tone_map);
-            // Into [0, 1] before rounding, NaN to 0 (std::clamp passes NaN through, and lround(NaN)
-            // is an index of 2^63): the table index is always in [0, kSteps].
-            const float unit = v > 0.0f ? std::min(v, 1.0f) : 0.0f;
-            rgba[i] = to_code[std::size_t(std::lround(unit * float(kSteps)))];
+    // Straight into the rows encode_png_rows takes (a filter byte before each), no copy between.
+    const std::size_t row = std::size_t(image.width) * image.channels;
+    std::vector<unsigned char> rows(std::size_t(image.height) * (row + 1));
+    tbb::parallel_for(tbb::blocked_range<int>(0, image.height), [&](const tbb::blocked_range<int>& r) {
+        for (int y = r.begin(); y < r.end(); ++y) {
+            const float* in = image.pixels.data() + std::size_t(y) * row;
+            unsigned char* out = rows.data() + std::size_t(y) * (row + 1) + 1;
+            for (std::size_t i = 0; i < row; ++i) {
+                const bool alpha = image.channels == 4 && i % 4 == 3;
+                float v = in[i];
+                if (display_values && !alpha) v = srgb_to_linear(std::clamp(v, 0.0f, 1.0f));
+                if (!alpha) v = tone_map(v * scale, options.tone_map);
+                // Into [0, 1] before rounding, NaN to 0 (std::clamp passes NaN through, and
+                // lround(NaN) is an index of 2^63): the table index is always in [0, kSteps].
+                const float unit = v > 0.0f ? std::min(v, 1.0f) : 0.0f;
+                out[i] = to_code[std::size_t(std::lround(unit * float(kSteps)))];
+            }
         }
     });
-    return detail::encode_png8(rgba, image.width, image.height, image.channels, options.comment);
+    return detail::encode_png_rows(std::move(rows), image.width, image.height, image.channels, options.comment);
 }
-
-} // namespace
 
 Image load_image(const std::string& path, const ImageLimits& limits, const ReadLimits& read) {
     return decode_image(read_user_file(path, read), path, limits);
@@ -105,7 +113,7 @@ std::vector<unsigned char> encode_image(ImageFormat format, const Image& image, 
     if (!std::isfinite(options.exposure)) throw Error("exposure", "must be a finite number");
     const float scale = std::exp2(options.exposure);
     switch (format) {
-    case ImageFormat::Png: return encode_png(image, options);
+    case ImageFormat::Png: return detail::encode_png(image, options);
     case ImageFormat::Exr: return detail::encode_exr(image, scale, options.comment);
     case ImageFormat::Hdr: return detail::encode_radiance_hdr(image, scale);
     case ImageFormat::Pfm: return detail::encode_pfm(image, scale);

@@ -57,38 +57,28 @@ std::string u32(std::uint32_t v) {
 
 } // namespace
 
-std::vector<unsigned char> encode_png8(const std::vector<unsigned char>& pixels, int width, int height, int channels,
-                                       const std::string& comment) {
+std::vector<unsigned char> encode_png_rows(std::vector<unsigned char> rows, int width, int height, int channels,
+                                           const std::string& comment) {
     if (width <= 0 || height <= 0 || (channels != 3 && channels != 4) ||
-        pixels.size() != std::size_t(width) * std::size_t(height) * std::size_t(channels))
+        rows.size() != std::size_t(height) * (std::size_t(width) * std::size_t(channels) + 1))
         throw Error("cannot encode PNG: the pixels do not match " + std::to_string(width) + "x" + std::to_string(height));
-    const std::size_t row = std::size_t(width) * channels;
+    const std::size_t row = std::size_t(width) * channels + 1; // with its filter byte
 
-    // The rows with the "Up" filter (type 2): each byte less the byte above it, modulo 256; the
-    // first row's "above" is zero (spec, 7.3 and 9.2).
-    std::vector<unsigned char> filtered(std::size_t(height) * (row + 1));
-    for (int y = 0; y < height; ++y) {
-        unsigned char* out = filtered.data() + std::size_t(y) * (row + 1);
-        const unsigned char* cur = pixels.data() + std::size_t(y) * row;
-        out[0] = 2;
-        if (y == 0) {
-            std::memcpy(out + 1, cur, row);
-        } else {
-            const unsigned char* up = cur - row;
-            for (std::size_t i = 0; i < row; ++i) out[1 + i] = static_cast<unsigned char>(cur[i] - up[i]);
-        }
+    // Every row with the "Up" filter (type 2): each byte less the byte above it, modulo 256; the
+    // first row's "above" is zero (spec, 7.3 and 9.2). In place, from the bottom up, so each row
+    // is filtered against its original neighbour.
+    for (int y = height - 1; y >= 0; --y) {
+        unsigned char* cur = rows.data() + std::size_t(y) * row;
+        cur[0] = 2;
+        if (y == 0) break;
+        const unsigned char* up = cur - row;
+        for (std::size_t i = 1; i < row; ++i) cur[i] = static_cast<unsigned char>(cur[i] - up[i]);
     }
     const std::unique_ptr<libdeflate_compressor, void (*)(libdeflate_compressor*)> compressor(libdeflate_alloc_compressor(1),
                                                                                               libdeflate_free_compressor);
     if (!compressor) throw Error("cannot start the PNG encoder (out of memory)");
-    std::vector<unsigned char> idat(libdeflate_zlib_compress_bound(compressor.get(), filtered.size()));
-    const std::size_t idat_size =
-        libdeflate_zlib_compress(compressor.get(), filtered.data(), filtered.size(), idat.data(), idat.size());
-    if (idat_size == 0) throw Error("cannot encode PNG (compression failed)");
-    filtered = {};
 
     std::vector<unsigned char> out;
-    out.reserve(idat_size + 256 + comment.size());
     static constexpr unsigned char kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
     put_bytes(out, kSignature, 8);
     // IHDR: width, height, bit depth 8, colour type 2 (RGB) or 6 (RGBA), deflate, adaptive
@@ -101,11 +91,42 @@ std::vector<unsigned char> encode_png8(const std::vector<unsigned char>& pixels,
     put_chunk(out, "sRGB", std::string(1, '\0'));
     if (const std::string text = stored_comment(comment); !text.empty())
         put_chunk(out, "tEXt", std::string("Comment") + '\0' + text); // printable ASCII: Latin-1 as tEXt requires
-    constexpr std::size_t kIdatChunk = std::size_t(1) << 20; // the stream split into chunks of 1 MiB
-    for (std::size_t at = 0; at < idat_size; at += kIdatChunk)
-        put_chunk(out, "IDAT", idat.data() + at, std::min(kIdatChunk, idat_size - at));
+
+    // One IDAT, compressed straight into the file (no copy of the stream): length, type, data, CRC.
+    const std::size_t bound = libdeflate_zlib_compress_bound(compressor.get(), rows.size());
+    if (bound > 0x7fffffffu) { // past one chunk's 2^31 - 1 bytes (raised limits only): a copy, in chunks of 1 GiB
+        std::vector<unsigned char> stream(bound);
+        const std::size_t size = libdeflate_zlib_compress(compressor.get(), rows.data(), rows.size(), stream.data(), bound);
+        if (size == 0) throw Error("cannot encode PNG (compression failed)");
+        for (std::size_t at = 0; at < size; at += std::size_t(1) << 30)
+            put_chunk(out, "IDAT", stream.data() + at, std::min(std::size_t(1) << 30, size - at));
+        put_chunk(out, "IEND", std::string_view());
+        return out;
+    }
+    const std::size_t at = out.size();
+    out.resize(at + 8 + bound);
+    std::memcpy(out.data() + at + 4, "IDAT", 4);
+    const std::size_t size = libdeflate_zlib_compress(compressor.get(), rows.data(), rows.size(), out.data() + at + 8, bound);
+    if (size == 0) throw Error("cannot encode PNG (compression failed)");
+    rows = {};
+    out.resize(at + 8 + size);
+    const unsigned char length[4] = {static_cast<unsigned char>(size >> 24), static_cast<unsigned char>(size >> 16),
+                                     static_cast<unsigned char>(size >> 8), static_cast<unsigned char>(size)};
+    std::memcpy(out.data() + at, length, 4);
+    put_u32(out, std::uint32_t(libdeflate_crc32(0, out.data() + at + 4, size + 4)));
     put_chunk(out, "IEND", std::string_view());
     return out;
+}
+
+std::vector<unsigned char> encode_png8(const std::vector<unsigned char>& pixels, int width, int height, int channels,
+                                       const std::string& comment) {
+    if (width <= 0 || height <= 0 || (channels != 3 && channels != 4) ||
+        pixels.size() != std::size_t(width) * std::size_t(height) * std::size_t(channels))
+        throw Error("cannot encode PNG: the pixels do not match " + std::to_string(width) + "x" + std::to_string(height));
+    const std::size_t row = std::size_t(width) * channels;
+    std::vector<unsigned char> rows(std::size_t(height) * (row + 1));
+    for (int y = 0; y < height; ++y) std::memcpy(rows.data() + std::size_t(y) * (row + 1) + 1, pixels.data() + std::size_t(y) * row, row);
+    return encode_png_rows(std::move(rows), width, height, channels, comment);
 }
 
 } // namespace glance::detail

@@ -2,6 +2,7 @@
 
 #include "glance/error.h"
 #include "glyphs.h"
+#include "image/formats.h" // detail::encode_png
 
 #include <fmt/core.h>
 #include <glm/glm.hpp>
@@ -164,9 +165,12 @@ void RasterCanvas::text(glm::vec2 baseline, std::string_view s, float size, glm:
 void write_display_png(const std::string& path, const Image& display) {
     // The display values are already sRGB encoded: decode them, and the PNG writer's own encode
     // (tone map "none", exposure 0) gives them back exactly.
+    // A PNG decodes them as it encodes, with no linear copy of the sheet beside it.
+    const WriteOptions plain{.exposure = 0.0f, .tone_map = ToneMap::None};
+    if (format_from_path(path) == ImageFormat::Png) return write_file(path, detail::encode_png(display, plain, true));
     Image linear = display;
     for (float& v : linear.pixels) v = srgb_to_linear(std::clamp(v, 0.0f, 1.0f));
-    write_image(path, linear, {.exposure = 0.0f, .tone_map = ToneMap::None});
+    write_image(path, linear, plain);
 }
 
 } // namespace glance
