@@ -3,20 +3,25 @@
 # process and per stage, against the Embree floor (the same primary and shadow rays traced with
 # no shading and no output), and the peers on the standard scene when --peers is given.
 #
-#   bench/render.sh [--runs N] [--peers] [--build DIR] [--data DIR]
+#   bench/render.sh [--runs N] [--peers] [--build DIR] [--baseline DIR] [--data DIR]
+#
+# --baseline DIR: a build of an earlier glance (e.g. `git worktree add /tmp/base REV` built in
+# /tmp/base/build), timed in the same run on the same scenes for the "nothing slower" goals.
+# Ends with the goals of bench/README.md ("Goals"), each with its figure from this run.
 #
 # Prints Markdown tables on stdout. Needs ../shared/data (meshes and maps). Medians of N runs
 # (default 5); spreads as min-max. Timing uses bash's EPOCHREALTIME and GNU time for peak memory.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
-runs=5 peers=0 build="$here/build" data="$here/../shared/data"
+runs=5 peers=0 build="$here/build" data="$here/../shared/data" baseline=""
 while [ $# -gt 0 ]; do
   case $1 in
     --runs) runs=$2; shift 2 ;;
     --peers) peers=1; shift ;;
     --build) build=$2; shift 2 ;;
+    --baseline) baseline=$2; shift 2 ;;
     --data) data=$2; shift 2 ;;
-    *) echo "usage: bench/render.sh [--runs N] [--peers] [--build DIR] [--data DIR]" >&2; exit 2 ;;
+    *) echo "usage: bench/render.sh [--runs N] [--peers] [--build DIR] [--baseline DIR] [--data DIR]" >&2; exit 2 ;;
   esac
 done
 glance="$build/glance"
@@ -79,7 +84,87 @@ echo
 echo "Stage times are seconds (medians). The floor traces the same primary and shadow rays as the render"
 echo "(rtcIntersect1M / rtcOccluded1M per 16x16 tile, all threads) and does nothing else."
 
-[ "$peers" = 1 ] || exit 0
+goals() { # the goals of bench/README.md, each with this run's figure
+  echo
+  echo "## Goals (this run)"
+  echo
+  # The irreducible parts of the standard scene: starting the process (glance --help loads every
+  # library glance links and exits), the Embree floor (the trace stage of --trace-only), the BVH
+  # build, and reading the input bytes (cat of the mesh and the map, from the page cache).
+  time_cmd start "$glance" --help
+  time_cmd read-inputs cat "$data/mesh/bunny.obj" "$data/env/city.hdr"
+  local irreducible whole
+  irreducible=$(echo "$(median start) + $(stage standard-floor trace) + $(stage standard bvh) + $(median read-inputs)" | bc -l)
+  whole=$(median standard)
+  echo "| goal | figure | met |"
+  echo "|---|---|---|"
+  met() { [ "$(echo "$1" | bc -l)" = 1 ] && echo yes || echo no; }
+  printf "| standard scene within 2x of its irreducible parts (start %.3f + floor %.3f + BVH %.3f + reading %.3f = %.3f s) | %.2fx | %s |\n" \
+    "$(median start)" "$(stage standard-floor trace)" "$(stage standard bvh)" "$(median read-inputs)" "$irreducible" \
+    "$(echo "$whole / $irreducible" | bc -l)" "$(met "$whole / $irreducible <= 2")"
+  for peer in povray:15 f3d:30; do
+    local name=${peer%%:*} want=${peer##*:}
+    if [ -f "$work/$name.wall" ]; then
+      printf "| standard scene >= %sx faster than %s (whole process) | %.1fx | %s |\n" "$want" "$name" \
+        "$(echo "$(median "$name") / $whole" | bc -l)" "$(met "$(median "$name") / $whole >= $want")"
+    else
+      printf "| standard scene >= %sx faster than %s (whole process) | not measured (--peers, %s not installed) | - |\n" "$want" "$name" "$name"
+    fi
+  done
+  local dragon_base=1.284 dragon_base_what="1.284 s, bench/README.md's figure of 2026-12-13"
+  if [ -n "$baseline" ]; then dragon_base=$(median base-dragon) dragon_base_what="the baseline's $(median base-dragon) s, this run"; fi
+  printf "| dragon >= 3x faster than before (%s) | %.2fx (%s s) | %s |\n" "$dragon_base_what" \
+    "$(echo "$dragon_base / $(median dragon)" | bc -l)" "$(median dragon)" "$(met "$dragon_base / $(median dragon) >= 3")"
+  for scene in standard dragon; do
+    local r
+    r=$(echo "$(stage "$scene" render) / $(stage "$scene-floor" trace)" | bc -l)
+    printf "| %s: render stage <= 1.5x the Embree floor | %.2fx | %s |\n" "$scene" "$r" "$(met "$r <= 1.5")"
+  done
+  for spp in 4 16; do
+    local a=("${std[@]}")
+    for i in "${!a[@]}"; do [ "${a[$i]}" = --spp ] && a[$((i + 1))]=$spp; done
+    time_cmd "schlick-$spp" "$glance" "${a[@]}" --timings -o "$work/schlick-$spp.png" # std is --blend schlick
+    for i in "${!a[@]}"; do [ "${a[$i]}" = --blend ] && a[$((i + 1))]=exact; done
+    time_cmd "exact-$spp" "$glance" "${a[@]}" --timings -o "$work/exact-$spp.png"
+    local w r
+    w=$(echo "$(median "exact-$spp") / $(median "schlick-$spp")" | bc -l)
+    r=$(echo "$(stage "exact-$spp" render) / $(stage "schlick-$spp" render)" | bc -l)
+    printf "| exact within 5%% of Schlick, %s spp: whole process / render stage | %.3fx / %.3fx | %s |\n" "$spp" "$w" "$r" \
+      "$(met "$w <= 1.05 && $r <= 1.05")"
+  done
+  if [ -n "$baseline" ]; then
+    for scene in standard dragon teapot-default compare hd-16spp; do
+      local ratio
+      ratio=$(echo "$(median "$scene") / $(median "base-$scene")" | bc -l)
+      printf "| %s not slower than the baseline, peak memory not higher | %.2fx the time (%s s against %s s), %s MiB against %s MiB | %s |\n" \
+        "$scene" "$ratio" "$(median "$scene")" "$(median "base-$scene")" "$(peak_mib "$scene")" "$(peak_mib "base-$scene")" \
+        "$(met "$ratio <= 1.0 && $(peak_mib "$scene") <= $(peak_mib "base-$scene")")"
+    done
+  else
+    echo "| nothing slower, peak memory not higher | not measured (--baseline DIR) | - |"
+  fi
+}
+
+# The scenes the baseline is timed on, and ours that the table above did not time.
+read -r -a std <<<"${scene_args[standard]}"
+hd16=("${std[@]}")
+for i in "${!hd16[@]}"; do
+  [ "${hd16[$i]}" = 1024x1024 ] && hd16[$i]=1920x1080
+  [ "${hd16[$i]}" = --spp ] && hd16[$((i + 1))]=16
+done
+time_cmd compare "$glance" compare --quiet -o "$work/compare.png"
+time_cmd hd-16spp "$glance" "${hd16[@]}" -o "$work/hd16.png"
+if [ -n "$baseline" ]; then
+  [ -x "$baseline/glance" ] || { echo "bench/render.sh: no $baseline/glance" >&2; exit 1; }
+  for scene in standard dragon teapot-default; do
+    read -r -a args <<<"${scene_args[$scene]}"
+    time_cmd "base-$scene" "$baseline/glance" "${args[@]}" -o "$work/base-$scene.png"
+  done
+  time_cmd base-compare "$baseline/glance" compare --quiet -o "$work/base-compare.png"
+  time_cmd base-hd-16spp "$baseline/glance" "${hd16[@]}" -o "$work/base-hd16.png"
+fi
+
+[ "$peers" = 1 ] || { goals; exit 0; }
 
 # ---- peers on the standard scene -------------------------------------------------------------
 light=$("$glance" info "$data/env/city.hdr" --json | tr -d '\n ' | sed -n 's/.*"light":{"direction":\[\([^]]*\)\].*/\1/p')
@@ -177,3 +262,4 @@ if command -v blender >/dev/null; then
 fi
 echo
 echo "Per frame = whole process minus the same program's start-up on a trivial scene."
+goals
