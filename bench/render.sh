@@ -123,9 +123,18 @@ goals() { # the goals of bench/README.md, each with this run's figure
   for spp in 4 16; do
     local a=("${std[@]}")
     for i in "${!a[@]}"; do [ "${a[$i]}" = --spp ] && a[$((i + 1))]=$spp; done
-    time_cmd "schlick-$spp" "$glance" "${a[@]}" --timings -o "$work/schlick-$spp.png" # std is --blend schlick
-    for i in "${!a[@]}"; do [ "${a[$i]}" = --blend ] && a[$((i + 1))]=exact; done
-    time_cmd "exact-$spp" "$glance" "${a[@]}" --timings -o "$work/exact-$spp.png"
+    local e=("${a[@]}") # std is --blend schlick
+    for i in "${!e[@]}"; do [ "${e[$i]}" = --blend ] && e[$((i + 1))]=exact; done
+    : >"$work/schlick-$spp.wall"; : >"$work/exact-$spp.wall"; : >"$work/schlick-$spp.stages"; : >"$work/exact-$spp.stages"
+    for _ in $(seq "$runs"); do # interleaved, so that a slow minute of the machine falls on both
+      local saved=$runs
+      runs=1
+      time_cmd "s1" "$glance" "${a[@]}" --timings -o "$work/schlick-$spp.png"
+      time_cmd "e1" "$glance" "${e[@]}" --timings -o "$work/exact-$spp.png"
+      runs=$saved
+      cat "$work/s1.wall" >>"$work/schlick-$spp.wall"; cat "$work/s1.stages" >>"$work/schlick-$spp.stages"
+      cat "$work/e1.wall" >>"$work/exact-$spp.wall"; cat "$work/e1.stages" >>"$work/exact-$spp.stages"
+    done
     local w r
     w=$(echo "$(median "exact-$spp") / $(median "schlick-$spp")" | bc -l)
     r=$(echo "$(stage "exact-$spp" render) / $(stage "schlick-$spp" render)" | bc -l)
