@@ -15,6 +15,7 @@ option(GLANCE_BUILD_TESTS "Build the test suite" ON)
 option(GLANCE_BUILD_BENCH "Build the benchmarks" ON)
 option(GLANCE_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(GLANCE_FUZZ "Build the libFuzzer harnesses (clang; implies ASan + UBSan)" OFF)
+option(GLANCE_PYTHON "Build the Python module (python/, docs/PYTHON.md) when pybind11 and Python 3 are found" ON)
 # libglance and libglance_gl: shared (the default, and the Debian package) or static archives
 # (-DBUILD_SHARED_LIBS=OFF; glanceConfig.cmake and glance.pc then name their dependencies).
 option(BUILD_SHARED_LIBS "Build libglance and libglance_gl as shared libraries" ON)
@@ -294,7 +295,7 @@ set(CPACK_DEBIAN_PACKAGE_SECTION graphics)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_PACKAGE_DEPENDS "libglm-dev") # glm is header-only: what glance's headers include
 # OpenGL is loaded at run time (libepoxy dlopens libEGL and libGL), so shlibdeps cannot see it.
-set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "libegl1, libgl1, libegl-mesa0, libgl1-mesa-dri")
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "libegl1, libgl1, libegl-mesa0, libgl1-mesa-dri, python3, python3-numpy") # GL; import glance
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_PACKAGING_INSTALL_PREFIX ${CMAKE_INSTALL_PREFIX})
 include(CPack)
@@ -308,4 +309,7 @@ if(GLANCE_BUILD_BENCH)
 endif()
 if(GLANCE_FUZZ)
   add_subdirectory(fuzz)
+endif()
+if(GLANCE_PYTHON AND NOT GLANCE_FUZZ)
+  add_subdirectory(python)
 endif()

@@ -23,6 +23,9 @@ for f in /usr/bin/glance /usr/lib/x86_64-linux-gnu/libglance.so.* /usr/lib/x86_6
   [ -L "$f" ] && continue
   if readelf -d "$f" | grep -qE 'RUNPATH|RPATH'; then fail "$f has a RUNPATH"; fi
 done
+if command -v /usr/bin/python3 >/dev/null && /usr/bin/python3 -c "import numpy" 2>/dev/null; then
+  /usr/bin/python3 -c "import glance; assert abs(glance.fresnel.dielectric(1.0, 1.5) - 0.04) < 1e-12" || fail "import glance failed"
+fi
 cmake -S "$src/tests/install/consumer" -B "$work/consumer" >/dev/null
 cmake --build "$work/consumer" >/dev/null
 "$work/consumer/consumer"

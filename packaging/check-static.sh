@@ -7,7 +7,7 @@ set -euo pipefail
 mkdir -p "$1"
 build=$(realpath "$1") src=$(cd "$(dirname "$0")/.." && pwd) # absolute: the consumer resolves paths elsewhere
 fail() { echo "check-static: $*" >&2; exit 1; }
-cmake -S "$src" -B "$build" -DBUILD_SHARED_LIBS=OFF -DGLANCE_WERROR=ON -DGLANCE_BUILD_TESTS=OFF -DGLANCE_BUILD_BENCH=OFF >/dev/null
+cmake -S "$src" -B "$build" -DBUILD_SHARED_LIBS=OFF -DGLANCE_WERROR=ON -DGLANCE_BUILD_TESTS=OFF -DGLANCE_BUILD_BENCH=OFF -DGLANCE_PYTHON=OFF >/dev/null
 cmake --build "$build" -j2 >/dev/null
 [ -f "$build/libglance.a" ] && [ -f "$build/libglance_gl.a" ] || fail "no static archives"
 if ldd "$build/glance" | grep -q libglance; then fail "the static program loads a libglance shared library"; fi

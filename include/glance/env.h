@@ -66,6 +66,7 @@ class GLANCE_API Environment {
     /// world normal n is looked up as ambient_sh().irradiance(rotate_y(n, cos(−a), sin(−a))).
     const IrradianceSH& ambient_sh() const { return sh_; }
     float rotation() const { return rotate_rad_; }
+    const std::string& name() const { return name_; } ///< what it was loaded from ("default", a path)
     /// 8-bit version (the note's image c): scale so sky_level maps to 1, clamp to [0, 1], quantize
     /// to 8-bit sRGB, decode and scale back, so only the range above the sky is lost.
     Environment to_ldr() const;

@@ -12,6 +12,28 @@ foreach(f bin/glance include/glance/fresnel.h include/glance/version.h share/man
     message(FATAL_ERROR "not installed: ${f}")
   endif()
 endforeach()
+# The Python module, when built, is importable from the prefix's site-packages (not under the
+# sanitizers, which Python would have to preload).
+file(GLOB_RECURSE py_init ${prefix}/lib/__init__.py)
+list(FILTER py_init INCLUDE REGEX "/glance/__init__\\.py$")
+file(GLOB_RECURSE libglance ${prefix}/lib/libglance.so)
+if(py_init AND libglance AND NOT CONSUMER_FLAGS MATCHES "sanitize" AND EXISTS /usr/bin/python3)
+  list(GET py_init 0 py_init)
+  get_filename_component(site ${py_init} DIRECTORY)
+  get_filename_component(site ${site} DIRECTORY)
+  list(GET libglance 0 libglance)
+  get_filename_component(libdir ${libglance} DIRECTORY)
+  set(ENV{PYTHONPATH} ${site})
+  set(ENV{LD_LIBRARY_PATH} ${libdir}) # a tree configured for /usr has no RUNPATH (Debian policy)
+  message(STATUS "importing glance from ${site}")
+  execute_process(COMMAND /usr/bin/python3 -c "import glance; assert abs(glance.fresnel.dielectric(1.0, 1.5) - 0.04) < 1e-12"
+                  RESULT_VARIABLE rc ERROR_VARIABLE err)
+  if(rc)
+    message(FATAL_ERROR "the installed Python module does not import: ${err}")
+  endif()
+  unset(ENV{PYTHONPATH})
+  unset(ENV{LD_LIBRARY_PATH})
+endif()
 execute_process(COMMAND ${CMAKE_COMMAND} -S ${CONSUMER_DIR} -B ${WORK_DIR}/consumer -G ${GENERATOR}
                         -DCMAKE_PREFIX_PATH=${prefix} "-DCMAKE_CXX_FLAGS=${CONSUMER_FLAGS}" RESULT_VARIABLE rc)
 if(rc)

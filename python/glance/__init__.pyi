@@ -1,0 +1,53 @@
+from typing import Any, Literal, Sequence
+
+import numpy as np
+import numpy.typing as npt
+
+from . import fresnel as fresnel
+
+__version__: str
+
+class Environment:
+    @staticmethod
+    def load(path: str, range: Literal["hdr", "ldr"] = "hdr", rotate: float = 0.0) -> Environment: ...
+    @property
+    def light(self) -> dict[str, Any]: ...
+    @property
+    def sh(self) -> npt.NDArray[np.float32]: ...
+    @property
+    def image(self) -> npt.NDArray[np.float32]: ...
+    def lookup(self, directions: npt.ArrayLike) -> npt.NDArray[np.float32]: ...
+    def info(self) -> dict[str, Any]: ...
+
+class Scene:
+    @staticmethod
+    def load(path: str) -> Scene: ...
+    @property
+    def triangles(self) -> int: ...
+    @property
+    def spheres(self) -> int: ...
+
+def render(
+    scene: Scene,
+    env: Environment,
+    *,
+    size: Sequence[int] = ...,
+    spp: int = ...,
+    fov: float = ...,
+    camera_pos: Sequence[float] = ...,
+    look_at: Sequence[float] = ...,
+    up: Sequence[float] = ...,
+    blend: str = ...,
+    ior: float = ...,
+    f0: float = ...,
+    material: str = ...,
+    diffuse: Sequence[float] = ...,
+    specular: Sequence[float] = ...,
+    shininess: float = ...,
+    shadows: bool = ...,
+    background: str = ...,
+    threads: int = ...,
+    max_side: int = ...,
+    max_pixels: int = ...,
+) -> npt.NDArray[np.float32]: ...
+def write_image(path: str, image: npt.ArrayLike, exposure: float = 0.0, tonemap: Literal["aces", "reinhard", "none"] = "aces") -> None: ...

@@ -1,0 +1,354 @@
+// glance._glance: the Python binding of libglance (docs/PYTHON.md). The package glance
+// (python/glance/__init__.py) re-exports it and adds the few functions written in Python.
+//
+// Every Fresnel form is vectorised over numpy arrays with broadcasting, once for float64 and once
+// for float32 (a float32 input gives float32 out, anything else float64). Environment, Scene and
+// render wrap the library's objects; render's options are the command line's, read by the same
+// parser (glance_cli's parse_render_args), so their defaults, ranges and messages are the
+// program's. glance::Error becomes ValueError (a bad value) or OSError (a file); the GIL is
+// released while loading and rendering, and a render polls for Ctrl-C (KeyboardInterrupt).
+#include "cli/commands.h"
+#include "glance/env.h"
+#include "glance/error.h"
+#include "glance/fresnel.h"
+#include "glance/fresnel_model.h"
+#include "glance/image.h"
+#include "glance/materials.h"
+#include "glance/render.h"
+#include "glance/scene.h"
+#include "glance/version.h"
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <exception>
+#include <memory>
+#include <string>
+#include <thread>
+
+namespace py = pybind11;
+namespace fr = glance::fresnel;
+using namespace pybind11::literals;
+
+namespace {
+
+// ---- errors -------------------------------------------------------------------------------
+
+/// A message as Python's user reads it: an option named by its keyword ("--camera-pos: ..."
+/// reads "camera_pos: ..."), one line.
+std::string python_message(const std::string& message) {
+    std::string m = glance::first_line(message);
+    if (m.rfind("--", 0) == 0) {
+        m.erase(0, 2);
+        for (std::size_t i = 0; i < m.size() && m[i] != ':' && m[i] != ' ' && m[i] != ','; ++i)
+            if (m[i] == '-') m[i] = '_';
+    }
+    return m;
+}
+
+/// OSError: a file could not be read or written.
+struct FileError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+/// Runs f; a glance::Error from a step that reads files is an OSError unless it names a field.
+template <class F> auto reading(F&& f) {
+    try {
+        return f();
+    } catch (const glance::Error& e) {
+        if (!e.field().empty()) throw py::value_error(glance::first_line(e.what()));
+        throw FileError(glance::first_line(e.what()));
+    }
+}
+
+// ---- Fresnel, vectorised ------------------------------------------------------------------
+
+template <class T> void def_forms(py::module_& m, const std::string& suffix) {
+    m.def(("dielectric" + suffix).c_str(), py::vectorize([](T c, T eta) { return fr::dielectric(c, eta); }), "cos_i"_a, "eta"_a,
+          "dielectric(cos_i, eta): unpolarised reflectance (s + p) / 2 of a dielectric, exact (Snell's law, total internal reflection).");
+    m.def(("_dielectric_s" + suffix).c_str(), py::vectorize([](T c, T eta) { return fr::dielectric_sp(c, eta).s; }), "cos_i"_a, "eta"_a);
+    m.def(("_dielectric_p" + suffix).c_str(), py::vectorize([](T c, T eta) { return fr::dielectric_sp(c, eta).p; }), "cos_i"_a, "eta"_a);
+    m.def(("refracted_cos" + suffix).c_str(), py::vectorize([](T c, T eta) { return fr::refracted_cos(c, eta); }), "cos_i"_a, "eta"_a,
+          "refracted_cos(cos_i, eta): cosine of the refracted angle by Snell's law (0 past the critical angle).");
+    m.def(("cook_torrance" + suffix).c_str(), py::vectorize([](T c, T eta) { return fr::cook_torrance(c, eta); }), "cos_i"_a, "eta"_a,
+          "cook_torrance(cos_i, eta): Cook and Torrance's closed form (1982), g = sqrt(eta^2 + c^2 - 1).");
+    m.def(("_schlick2" + suffix).c_str(), py::vectorize([](T f0, T c) { return fr::schlick(f0, c); }), "f0"_a, "cos_i"_a);
+    m.def(("_schlick3" + suffix).c_str(), py::vectorize([](T f0, T f90, T c) { return fr::schlick(f0, f90, c); }), "f0"_a, "f90"_a, "cos_i"_a);
+    m.def(("schlick_dielectric" + suffix).c_str(), py::vectorize([](T c, T eta) { return fr::schlick_dielectric(c, eta); }), "cos_i"_a, "eta"_a,
+          "schlick_dielectric(cos_i, eta): Schlick's approximation with F0 = f0_from_ior(eta), and total internal reflection.");
+    m.def(("_conductor" + suffix).c_str(), py::vectorize([](T c, T eta, T k) { return fr::conductor(c, eta, k); }), "cos_i"_a, "eta"_a, "k"_a);
+    m.def(("_conductor_s" + suffix).c_str(), py::vectorize([](T c, T eta, T k) { return fr::conductor_sp(c, eta, k).s; }), "cos_i"_a, "eta"_a, "k"_a);
+    m.def(("_conductor_p" + suffix).c_str(), py::vectorize([](T c, T eta, T k) { return fr::conductor_sp(c, eta, k).p; }), "cos_i"_a, "eta"_a, "k"_a);
+    m.def(("f0_from_ior" + suffix).c_str(), py::vectorize([](T eta) { return fr::f0_from_ior(eta); }), "eta"_a,
+          "f0_from_ior(eta): reflectance at normal incidence, ((eta - 1) / (eta + 1))^2.");
+    m.def(("ior_from_f0" + suffix).c_str(), py::vectorize([](T f0) { return fr::ior_from_f0(f0); }), "f0"_a, "ior_from_f0(f0): the eta > 1 whose F0 is f0.");
+    m.def(("f82_tint" + suffix).c_str(), py::vectorize([](T f0, T tint, T c) { return fr::f82_tint(f0, tint, c); }), "f0"_a, "tint"_a, "cos_i"_a,
+          "f82_tint(f0, tint, cos_i): the F82-tint form for conductors (Hoffman 2019; Kutz et al. 2021).");
+}
+
+// ---- Environment ----------------------------------------------------------------------------
+
+glance::EnvRange parse_range(const std::string& range) {
+    if (range == "hdr") return glance::EnvRange::Hdr;
+    if (range == "ldr") return glance::EnvRange::Ldr;
+    throw py::value_error("range: '" + range + "' is not hdr or ldr");
+}
+
+py::array_t<float> vec3(glm::vec3 v) {
+    py::array_t<float> a(3);
+    auto r = a.mutable_unchecked<1>();
+    for (int c = 0; c < 3; ++c) r(c) = v[c];
+    return a;
+}
+
+py::dict light_of(const glance::Environment& env) {
+    const glance::EnvLight& l = env.light();
+    return py::dict("direction"_a = vec3(l.direction), "irradiance"_a = vec3(l.irradiance), "colour"_a = vec3(l.colour()),
+                    "intensity"_a = l.intensity(), "solid_angle_sr"_a = l.solid_angle);
+}
+
+/// The fields of `glance info MAP --json`.
+py::dict info_of(const glance::Environment& env) {
+    const glance::EnvStats& s = env.stats();
+    return py::dict("file"_a = env.name(), "width"_a = env.image().width, "height"_a = env.image().height,
+                    "min_luminance"_a = s.min_luminance, "max_luminance"_a = s.max_luminance,
+                    "dynamic_range_stops"_a = s.dynamic_range_stops, "sky_level"_a = s.sky_level,
+                    "brightest_direction"_a = vec3(env.light().direction), "light"_a = light_of(env),
+                    "replaced_texels"_a = s.replaced_texels);
+}
+
+py::array_t<float> image_array(const glance::Image& img) {
+    py::array_t<float> a({img.height, img.width, img.channels});
+    std::copy(img.pixels.begin(), img.pixels.end(), a.mutable_data());
+    return a;
+}
+
+py::array_t<float> lookup(const glance::Environment& env, const py::array_t<float, py::array::c_style | py::array::forcecast>& dirs) {
+    if (dirs.ndim() != 2 || dirs.shape(1) != 3)
+        throw py::value_error("directions: an N x 3 array is needed, not one of shape " + std::string(py::str(py::tuple(py::cast(std::vector<py::ssize_t>(dirs.shape(), dirs.shape() + dirs.ndim()))))));
+    const py::ssize_t n = dirs.shape(0);
+    py::array_t<float> out({n, py::ssize_t(3)});
+    const float* in = dirs.data();
+    float* o = out.mutable_data();
+    for (py::ssize_t i = 0; i < n; ++i) {
+        const glm::vec3 d(in[3 * i], in[3 * i + 1], in[3 * i + 2]);
+        const float len = glm::length(d);
+        if (!(len > 0.0f) || !std::isfinite(len)) throw py::value_error("directions: row " + std::to_string(i) + " is not a finite, non-zero vector");
+        const glm::vec3 r = env.radiance(d / len);
+        for (int c = 0; c < 3; ++c) o[3 * i + c] = r[c];
+    }
+    return out;
+}
+
+// ---- render ---------------------------------------------------------------------------------
+
+/// One keyword argument as the command line would give it.
+std::string option_text(const std::string& key, const py::handle& v) {
+    if (py::isinstance<py::bool_>(v)) throw py::value_error(key + ": a flag is given as True or False only to shadows");
+    if (py::isinstance<py::str>(v)) return v.cast<std::string>();
+    if (py::isinstance<py::int_>(v) || py::isinstance<py::float_>(v)) return py::str(py::repr(v)).cast<std::string>();
+    if (py::isinstance<py::sequence>(v)) {
+        const auto seq = v.cast<py::sequence>();
+        std::string text;
+        const std::string sep = key == "size" ? "x" : ",";
+        for (std::size_t i = 0; i < seq.size(); ++i) {
+            if (!py::isinstance<py::int_>(seq[i]) && !py::isinstance<py::float_>(seq[i]))
+                throw py::value_error(key + ": every item must be a number");
+            text += (i ? sep : "") + py::str(py::repr(seq[i])).cast<std::string>();
+        }
+        return text;
+    }
+    throw py::value_error(key + ": " + std::string(py::str(py::type::of(v).attr("__name__"))) + " is not a value for it");
+}
+
+glance::cli::RenderArgs render_args(const py::kwargs& options) {
+    glance::cli::RenderArgs a;
+    for (const auto& [k, v] : options) {
+        const std::string key = k.cast<std::string>();
+        if (key == "shadows") {
+            if (!py::isinstance<py::bool_>(v)) throw py::value_error("shadows: True or False");
+            a.shadows = v.cast<bool>();
+            continue;
+        }
+        const std::string text = option_text(key, v);
+        if (key == "size") a.size = text;
+        else if (key == "spp") a.spp = text;
+        else if (key == "fov") a.fov = text;
+        else if (key == "camera_pos") a.camera_pos = text;
+        else if (key == "look_at") a.look_at = text;
+        else if (key == "up") a.up = text;
+        else if (key == "blend") a.blend = text;
+        else if (key == "ior") a.ior = text;
+        else if (key == "f0") a.f0 = text;
+        else if (key == "diffuse") a.diffuse = text;
+        else if (key == "specular") a.specular = text;
+        else if (key == "shininess") a.shininess = text;
+        else if (key == "material") a.material = text;
+        else if (key == "background") a.background = text;
+        else if (key == "threads") a.threads = text;
+        else if (key == "max_side") a.max_side = text;
+        else if (key == "max_pixels") a.max_pixels = text;
+        else
+            throw py::type_error("render() got an unexpected keyword argument '" + key +
+                                 "' (options: size, spp, fov, camera_pos, look_at, up, blend, ior, f0, diffuse, specular, "
+                                 "shininess, material, shadows, background, threads, max_side, max_pixels)");
+    }
+    return a;
+}
+
+py::array_t<float> render(const glance::Scene& scene, const glance::Environment& env, const py::kwargs& options) {
+    const glance::cli::RenderArgs args = render_args(options);
+    std::unique_ptr<glance::ValidSettings> settings;
+    glance::cli::RenderJob job;
+    try {
+        job = glance::cli::parse_render_args(args);
+        settings = std::make_unique<glance::ValidSettings>(job.settings);
+        glance::cli::place_camera(*settings, job, scene);
+    } catch (const glance::Error& e) {
+        throw py::value_error(python_message(glance::cli::message_for(glance::cli::Command::Render, e)));
+    }
+    std::atomic<bool> cancel{false};
+    settings->set_cancel(&cancel);
+    glance::Image image;
+    std::exception_ptr failure;
+    {
+        // The render on its own thread, this one waiting without the GIL and taking it back every
+        // 50 ms to let Python see a signal: Ctrl-C (in a terminal, or Jupyter's interrupt) cancels.
+        py::gil_scoped_release release;
+        std::atomic<bool> done{false};
+        std::thread worker([&] {
+            try {
+                const glance::SceneAccel accel(scene, job.settings.runtime.threads);
+                image = glance::render(accel, env, *settings);
+            } catch (...) {
+                failure = std::current_exception();
+            }
+            done = true;
+        });
+        while (!done) {
+            std::this_thread::sleep_for(std::chrono::milliseconds(50));
+            py::gil_scoped_acquire acquire;
+            if (PyErr_CheckSignals() != 0) {
+                cancel = true;
+                worker.join();
+                throw py::error_already_set();
+            }
+        }
+        worker.join();
+    }
+    if (failure) {
+        try {
+            std::rethrow_exception(failure);
+        } catch (const glance::Error& e) {
+            throw py::value_error(python_message(e.what()));
+        }
+    }
+    return image_array(image);
+}
+
+glance::Image image_of(const py::array_t<float, py::array::c_style | py::array::forcecast>& a) {
+    if (a.ndim() != 3 || (a.shape(2) != 3 && a.shape(2) != 4) || a.shape(0) < 1 || a.shape(1) < 1)
+        throw py::value_error("image: an H x W x 3 or H x W x 4 array is needed");
+    if (a.shape(0) > (1 << 20) || a.shape(1) > (1 << 20)) throw py::value_error("image: larger than 2^20 on a side");
+    glance::Image img(int(a.shape(1)), int(a.shape(0)), int(a.shape(2)));
+    std::copy(a.data(), a.data() + a.size(), img.pixels.begin());
+    return img;
+}
+
+} // namespace
+
+PYBIND11_MODULE(_glance, m) {
+    m.doc() = "glance: Fresnel-modulated environment reflections (after Olano 2010), from Python.";
+    m.attr("__version__") = glance::version();
+    py::register_exception<FileError>(m, "_FileError", PyExc_OSError);
+
+    py::module_ fresnel = m.def_submodule("fresnel", "Every Fresnel form of glance/fresnel.h, vectorised over numpy arrays.");
+    def_forms<double>(fresnel, "");
+    def_forms<float>(fresnel, "_f32"); // glance.fresnel picks these when every array given is float32
+
+    py::list materials;
+    for (const glance::OpticalMaterial& mat : glance::optical_materials())
+        materials.append(py::dict("name"_a = std::string(mat.name), "conductor"_a = mat.conductor, "ior"_a = mat.ior,
+                                  "eta"_a = vec3(mat.eta), "k"_a = vec3(mat.k), "source"_a = std::string(mat.source)));
+    fresnel.attr("_materials") = materials;
+
+    py::class_<glance::Environment>(m, "Environment", "An environment map with its light and ambient SH (glance/env.h).")
+        .def_static(
+            "load",
+            [](const std::string& path, const std::string& range, float rotate) {
+                const glance::EnvRange r = parse_range(range);
+                py::gil_scoped_release release;
+                return reading([&] { return glance::load_environment(path, r, rotate); });
+            },
+            "path"_a, "range"_a = "hdr", "rotate"_a = 0.0f,
+            "Loads a map (.hdr .exr .pfm .png .jpg) or 'default' (the built-in sky); range 'ldr' is the note's "
+            "8-bit version; rotate turns it about +Y in degrees.")
+        .def_property_readonly("light", &light_of, "The light at the map's brightest point: direction, irradiance, colour, intensity, solid_angle_sr.")
+        .def_property_readonly(
+            "sh",
+            [](const glance::Environment& e) {
+                py::array_t<float> a({9, 3});
+                for (int k = 0; k < 9; ++k)
+                    for (int c = 0; c < 3; ++c) a.mutable_at(k, c) = e.ambient_sh().coeffs[k][c];
+                return a;
+            },
+            "The ambient irradiance's 9 SH coefficients (9 x 3, RGB), map space, without the light's region.")
+        .def_property_readonly("image", [](const glance::Environment& e) { return image_array(e.image()); },
+                               "The map as a float32 H x W x 3 array of linear radiance.")
+        .def("lookup", &lookup, "directions"_a, "Radiance (N x 3) toward each of N world directions (N x 3), as a mirror sees it.")
+        .def("info", &info_of, "The fields of `glance info MAP --json`.")
+        .def("__repr__", [](const glance::Environment& e) {
+            return "<glance.Environment '" + glance::printable(e.name()) + "' " + std::to_string(e.image().width) + "x" +
+                   std::to_string(e.image().height) + ">";
+        });
+
+    py::class_<glance::Scene>(m, "Scene", "Triangle meshes and spheres (glance/scene.h).")
+        .def_static(
+            "load",
+            [](const std::string& path) {
+                py::gil_scoped_release release;
+                return reading([&] { return glance::load_scene(path); });
+            },
+            "path"_a, "Loads .obj, .gltf, .glb, or a built-in model: 'sphere', 'torus', 'teapot'.")
+        .def_property_readonly("triangles", &glance::Scene::triangle_count, "How many triangles.")
+        .def_property_readonly("spheres", [](const glance::Scene& s) { return s.spheres.size(); }, "How many spheres.")
+        .def("__repr__", [](const glance::Scene& s) {
+            return "<glance.Scene " + std::to_string(s.triangle_count()) + " triangles, " + std::to_string(s.spheres.size()) + " spheres>";
+        });
+
+    m.def("render", &render, "scene"_a, "env"_a,
+          "render(scene, env, **options) -> float32 H x W x 3 (x 4 with background='transparent') array of linear "
+          "radiance.\n\nOptions, as `glance render`'s with snake_case names and the same defaults and checks:\n"
+          "  size=(W, H) (800, 800); spp=4; fov=40 (vertical, degrees); camera_pos=(x, y, z) and look_at=(x, y, z) "
+          "(default: framing the model); up=(0, 1, 0);\n"
+          "  blend='schlick' (a Fresnel model of the registry: exact, exact-s, exact-p, cook-torrance, schlick, "
+          "schlick:F90, constant:F, ...); ior=1.5 | f0=0.04 | material='gold' (one of them);\n"
+          "  diffuse=(r, g, b), specular=(r, g, b), shininess; shadows=False; background='env' | 'transparent' | "
+          "'R,G,B'; threads=0 (all cores); max_side, max_pixels.\n"
+          "The GIL is released while rendering; Ctrl-C raises KeyboardInterrupt.");
+    m.def(
+        "write_image",
+        [](const std::string& path, const py::array_t<float, py::array::c_style | py::array::forcecast>& a, float exposure,
+           const std::string& tonemap) {
+            glance::WriteOptions o;
+            o.exposure = exposure;
+            try {
+                o.tone_map = glance::parse_tone_map(tonemap);
+            } catch (const glance::Error& e) {
+                throw py::value_error(glance::first_line(e.what()));
+            }
+            const glance::Image img = image_of(a);
+            py::gil_scoped_release release;
+            reading([&] {
+                glance::write_image(path, img, o);
+                return 0;
+            });
+        },
+        "path"_a, "image"_a, "exposure"_a = 0.0f, "tonemap"_a = "aces",
+        "Writes an H x W x 3 (or x 4) array of linear radiance as .png (tone mapped, sRGB), .exr, .hdr or .pfm, "
+        "atomically, as `glance render` writes its output.");
+}

@@ -1,0 +1,212 @@
+"""The Python module against the program and against physics (run by ctest as python.pytest).
+
+GLANCE is the glance program of the same build; PYTHONPATH holds build/python.
+"""
+import csv
+import io
+import os
+import subprocess
+import tempfile
+
+import numpy as np
+import pytest
+
+import glance
+from glance import fresnel as f
+
+GLANCE = os.environ.get("GLANCE", "glance")
+ANGLES = list(range(0, 90, 7)) + [89]
+
+
+def cli_csv(*args):
+    out = subprocess.run([GLANCE, "fresnel", "--format", "csv", "--angles", ",".join(map(str, ANGLES)), *args],
+                         check=True, capture_output=True, text=True).stdout
+    rows = list(csv.DictReader(io.StringIO(out)))
+    cos = np.array([float(r["cos_theta"]) for r in rows])
+    return cos, {k: np.array([float(r[k]) for r in rows]) for k in rows[0] if k not in ("angle_deg", "cos_theta")}
+
+
+# ---- Fresnel: every form equals the program's table to 1e-6 -----------------------------------
+
+@pytest.mark.parametrize("eta", [1.33, 1.5, 2.42, 0.67])
+def test_dielectric_forms_equal_the_cli(eta):
+    cos, exact = cli_csv("--model", "exact", "--ior", str(eta))
+    s, p = f.dielectric_sp(cos, eta)
+    assert np.allclose(f.dielectric(cos, eta), exact["F"], atol=1e-6, rtol=0)
+    assert np.allclose(s, exact["F_s"], atol=1e-6, rtol=0)
+    assert np.allclose(p, exact["F_p"], atol=1e-6, rtol=0)
+    _, ct = cli_csv("--model", "cook-torrance", "--ior", str(eta))
+    if eta > 1:
+        assert np.allclose(f.cook_torrance(cos, eta), ct["F"], atol=1e-6, rtol=0)
+    _, sch = cli_csv("--model", "schlick", "--ior", str(eta))
+    assert np.allclose(f.schlick_dielectric(cos, eta), sch["F"], atol=1e-6, rtol=0)
+    _, sch90 = cli_csv("--model", "schlick:0.8", "--ior", str(eta))
+    if eta > 1:
+        assert np.allclose(f.schlick(f.f0_from_ior(eta), 0.8, cos), sch90["F"], atol=1e-6, rtol=0)
+
+
+@pytest.mark.parametrize("name", ["gold", "silver", "copper", "aluminium"])
+def test_conductors_equal_the_cli_per_channel(name):
+    m = f.materials[name]
+    for c in range(3):
+        cos, exact = cli_csv("--model", "conductor", "--ior", repr(float(m["eta"][c])), "--k", repr(float(m["k"][c])))
+        assert np.allclose(f.conductor(cos, m["eta"][c], m["k"][c]), exact["F"], atol=1e-6, rtol=0)
+        s, p = f.conductor_sp(cos, complex(m["eta"][c], m["k"][c]))
+        assert np.allclose(s, exact["F_s"], atol=1e-6, rtol=0) and np.allclose(p, exact["F_p"], atol=1e-6, rtol=0)
+    rgb = f.conductor(np.array([[1.0], [0.5]]), m["eta"], m["k"])  # RGB at once, broadcast
+    assert rgb.shape == (2, 3)
+
+
+def test_physics_brewster_identities_and_bounds():
+    brewster = np.cos(np.arctan(1.5))
+    s, p = f.dielectric_sp(brewster, 1.5)
+    assert abs(p) < 1e-12 and abs(s - 0.1479) < 1e-4
+    cos = np.linspace(-1, 1, 2001)
+    for eta in (0.5, 1.0, 1.5, 3.0):
+        F = f.dielectric(cos, eta)
+        assert np.all((F >= 0) & (F <= 1))
+        s, p = f.dielectric_sp(cos, eta)
+        assert np.allclose(F, (s + p) / 2, atol=1e-15)
+    assert np.allclose(f.dielectric(1.0, 1.5), f.f0_from_ior(1.5)) and abs(f.f0_from_ior(1.5) - 0.04) < 1e-15
+    assert np.allclose(f.ior_from_f0(f.f0_from_ior(np.array([1.2, 1.5, 2.4]))), [1.2, 1.5, 2.4])
+    assert np.all(f.dielectric(np.cos(np.radians([45, 60, 80])), 1 / 1.5) == 1.0)  # total internal reflection
+    assert f.schlick(0.04, 1.0) == pytest.approx(0.04) and f.schlick(0.04, 0.0) == pytest.approx(1.0)
+
+
+def test_broadcasting_and_dtypes():
+    cos = np.linspace(0, 1, 7)
+    eta = np.array([1.33, 1.5, 2.4])
+    assert f.dielectric(cos[:, None], eta).shape == (7, 3)
+    assert f.dielectric(cos.astype(np.float32), np.float32(1.5)).dtype == np.float32
+    assert f.dielectric(cos.astype(np.float32), 1.5).dtype == np.float32
+    assert f.dielectric(cos, 1.5).dtype == np.float64
+    assert f.dielectric([0.1, 0.2], 1.5).dtype == np.float64
+    assert np.allclose(f.dielectric(cos.astype(np.float32), 1.5), f.dielectric(cos, 1.5), atol=1e-6)
+    assert isinstance(f.dielectric(0.5, 1.5), float)
+
+
+def test_materials_are_read_only_and_sourced():
+    assert "gold" in f.materials and f.materials["gold"]["conductor"]
+    assert f.materials["glass"]["ior"] == pytest.approx(1.5, abs=0.05)
+    assert all(m["source"] for m in f.materials.values())
+    with pytest.raises(TypeError):
+        f.materials["gold"] = {}
+    with pytest.raises(ValueError):
+        f.materials["gold"]["eta"][0] = 1.0
+
+
+# ---- Environment, Scene, render: the program's results, bit for bit ---------------------------
+
+def test_environment_matches_info_json():
+    import json
+    env = glance.Environment.load("default")
+    want = json.loads(subprocess.run([GLANCE, "info", "default", "--json"], check=True, capture_output=True, text=True).stdout)
+    got = env.info()
+    for k in ("width", "height", "replaced_texels"):
+        assert got[k] == want[k]
+    for k in ("min_luminance", "max_luminance", "sky_level"):
+        assert got[k] == pytest.approx(want[k], rel=1e-5)
+    assert got["dynamic_range_stops"] == pytest.approx(want["dynamic_range_stops"], abs=0.005)  # printed to 0.01
+    assert np.allclose(got["light"]["direction"], want["light"]["direction"], atol=1e-5)
+    assert np.allclose(got["light"]["irradiance"], want["light"]["irradiance"], rtol=1e-5)
+    assert env.image.shape == (512, 1024, 3) and env.image.dtype == np.float32
+    assert env.sh.shape == (9, 3)
+    up = env.lookup(np.array([[0.0, 1.0, 0.0], [0.0, 2.0, 0.0]]))
+    assert up.shape == (2, 3) and np.array_equal(up[0], up[1])  # directions are normalised
+
+
+def read_pfm(path):
+    with open(path, "rb") as fh:
+        kind = fh.readline().strip()
+        w, h = map(int, fh.readline().split())
+        scale = float(fh.readline())
+        data = np.frombuffer(fh.read(), dtype="<f4" if scale < 0 else ">f4")
+    channels = 3 if kind == b"PF" else 1
+    return np.flipud(data.reshape(h, w, channels))  # PFM rows run bottom to top
+
+
+@pytest.mark.parametrize("model,options,flags", [
+    ("teapot", dict(size=(64, 48), spp=2), ["--size", "64x48", "--spp", "2"]),
+    ("sphere", dict(size=(40, 40), spp=1, blend="exact", material="gold", shadows=True),
+     ["--size", "40x40", "--spp", "1", "--blend", "exact", "--material", "gold", "--shadows"]),
+    ("torus", dict(size=(50, 30), spp=1, ior=1.33, fov=30, camera_pos=(0, 1.5, 4), look_at=(0, 0, 0), background="0.2,0.3,0.4"),
+     ["--size", "50x30", "--spp", "1", "--ior", "1.33", "--fov", "30", "--camera-pos", "0,1.5,4", "--look-at", "0,0,0",
+      "--background", "0.2,0.3,0.4"]),
+])
+def test_render_equals_the_cli_pfm_bit_for_bit(model, options, flags):
+    with tempfile.TemporaryDirectory() as d:
+        out = os.path.join(d, "cli.pfm")
+        subprocess.run([GLANCE, "render", model, *flags, "-q", "-o", out], check=True)
+        cli = read_pfm(out)
+    img = glance.render(glance.Scene.load(model), glance.Environment.load("default"), **options)
+    assert img.dtype == np.float32 and img.shape == cli.shape
+    assert np.array_equal(img, cli)
+
+
+def test_transparent_background_has_alpha_and_write_image_round_trips():
+    img = glance.render(glance.Scene.load("sphere"), glance.Environment.load("default"), size=(32, 24), spp=1,
+                        background="transparent")
+    assert img.shape == (24, 32, 4) and img[0, 0, 3] == 0 and img[12, 16, 3] == 1
+    with tempfile.TemporaryDirectory() as d:
+        glance.write_image(os.path.join(d, "x.png"), img)
+        glance.write_image(os.path.join(d, "x.pfm"), img[..., :3])
+        assert np.array_equal(read_pfm(os.path.join(d, "x.pfm")), img[..., :3])
+        with open(os.path.join(d, "x.png"), "rb") as fh:
+            assert fh.read(8) == b"\x89PNG\r\n\x1a\n"
+
+
+# ---- bad inputs raise and never crash ----------------------------------------------------------
+
+SCENE = glance.Scene.load("teapot")
+ENV = glance.Environment.load("default")
+
+
+@pytest.mark.parametrize("call,error,mention", [
+    (lambda: glance.render(SCENE, ENV, size=(0, 4)), ValueError, "size"),
+    (lambda: glance.render(SCENE, ENV, size=(100000, 100000)), ValueError, "size"),
+    (lambda: glance.render(SCENE, ENV, spp=0), ValueError, "spp"),
+    (lambda: glance.render(SCENE, ENV, fov=float("nan")), ValueError, "fov"),
+    (lambda: glance.render(SCENE, ENV, blend="nonsense"), ValueError, "nonsense"),
+    (lambda: glance.render(SCENE, ENV, ior=1.5, material="gold"), ValueError, "only one"),
+    (lambda: glance.render(SCENE, ENV, camera_pos=(0, 0, 0), look_at=(0, 0, 0)), ValueError, "camera"),
+    (lambda: glance.render(SCENE, ENV, camera_pos=(0, "a", 0)), ValueError, "camera_pos"),
+    (lambda: glance.render(SCENE, ENV, colour=1), TypeError, "colour"),
+    (lambda: glance.Scene.load("/nonexistent/model.obj"), OSError, "cannot open"),
+    (lambda: glance.Environment.load("/nonexistent/map.hdr"), OSError, "cannot open"),
+    (lambda: glance.Environment.load("default", range="medium"), ValueError, "range"),
+    (lambda: ENV.lookup(np.zeros((3, 2))), ValueError, "N x 3"),
+    (lambda: ENV.lookup(np.array([[np.nan, 0, 1]])), ValueError, "finite"),
+    (lambda: glance.write_image("/tmp/x.tiff", np.zeros((2, 2, 3), np.float32)), OSError, "x.tiff"),
+    (lambda: glance.write_image("/tmp/x.png", np.zeros((2, 2), np.float32)), ValueError, "H x W"),
+    (lambda: glance.write_image("/tmp/x.png", np.zeros((2, 2, 3), np.float32), tonemap="filmic"), ValueError, "filmic"),
+    (lambda: f.schlick(0.04), TypeError, "schlick"),
+    (lambda: f.conductor(0.5, 0.2), TypeError, "complex"),
+])
+def test_bad_inputs_raise(call, error, mention):
+    with pytest.raises(error) as e:
+        call()
+    assert mention in str(e.value)
+
+
+def test_ctrl_c_interrupts_a_render():
+    # A long render in a child Python, SIGINT after 0.5 s: KeyboardInterrupt, promptly, no crash.
+    code = ("import glance, os, signal, threading, time\n"
+            "s, e = glance.Scene.load('teapot'), glance.Environment.load('default')\n"
+            "threading.Timer(0.5, lambda: os.kill(os.getpid(), signal.SIGINT)).start()\n"
+            "t = time.monotonic()\n"
+            "try:\n"
+            "    glance.render(s, e, size=(2000, 2000), spp=256)\n"
+            "    print('finished')\n"
+            "except KeyboardInterrupt:\n"
+            "    print('interrupted after %.1f s' % (time.monotonic() - t))\n")
+    r = subprocess.run([os.environ.get("PYTHON", "python3"), "-c", code], capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0, r.stderr
+    assert r.stdout.startswith("interrupted"), r.stdout + r.stderr
+    assert float(r.stdout.split()[2]) < 10
+
+
+def test_help_lists_every_option():
+    doc = glance.render.__doc__
+    for option in ("size", "spp", "fov", "camera_pos", "look_at", "up", "blend", "ior", "f0", "material", "diffuse",
+                   "specular", "shininess", "shadows", "background", "threads"):
+        assert option in doc, option
