@@ -45,4 +45,18 @@ if(GLANCE_BUILD_TESTS)
   endif()
   add_test(NAME python.pytest COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tests/python)
   set_tests_properties(python.pytest PROPERTIES ENVIRONMENT "${env}" TIMEOUT 600)
+  # examples/fresnel.ipynb executed as CI executes it (Debian's jupyter-nbconvert, its python3
+  # kernel); its figures go to a scratch folder. Not under the sanitizers: the kernel is a Python
+  # of its own.
+  find_program(JUPYTER jupyter PATHS /usr/bin NO_DEFAULT_PATH) # Debian's, beside /usr/bin/python3
+  find_program(JUPYTER jupyter)
+  if(JUPYTER AND NOT GLANCE_SANITIZE)
+    add_test(NAME python.notebook_runs
+      COMMAND ${JUPYTER} nbconvert --to notebook --execute --ExecutePreprocessor.timeout=300
+              --output-dir ${PROJECT_BINARY_DIR}/notebook --output fresnel.ipynb ${PROJECT_SOURCE_DIR}/examples/fresnel.ipynb)
+    set_tests_properties(python.notebook_runs PROPERTIES TIMEOUT 600
+      ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;GLANCE_FIGURES=${PROJECT_BINARY_DIR}/notebook/figures;MPLBACKEND=Agg")
+  elseif(NOT JUPYTER)
+    message(WARNING "jupyter not found: examples/fresnel.ipynb is not run by ctest (tools/install-deps.sh installs jupyter-nbconvert)")
+  endif()
 endif()
