@@ -37,6 +37,7 @@ schlick_dielectric = _form("schlick_dielectric")
 f0_from_ior = _form("f0_from_ior")
 ior_from_f0 = _form("ior_from_f0")
 f82_tint = _form("f82_tint")
+reflectance = _f.reflectance
 _dielectric_s, _dielectric_p = _form("_dielectric_s"), _form("_dielectric_p")
 _schlick2, _schlick3 = _form("_schlick2"), _form("_schlick3")
 _conductor, _conductor_s, _conductor_p = _form("_conductor"), _form("_conductor_s"), _form("_conductor_p")
@@ -96,4 +97,4 @@ def _material(m):
 materials = _Proxy({m["name"]: _material(m) for m in _f._materials})
 
 __all__ = ["dielectric_sp", "dielectric", "refracted_cos", "cook_torrance", "schlick", "schlick_dielectric",
-           "conductor", "conductor_sp", "f0_from_ior", "ior_from_f0", "f82_tint", "materials"]
+           "conductor", "conductor_sp", "f0_from_ior", "ior_from_f0", "f82_tint", "reflectance", "materials"]

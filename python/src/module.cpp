@@ -27,6 +27,7 @@
 #include <cmath>
 #include <exception>
 #include <memory>
+#include <optional>
 #include <string>
 #include <thread>
 
@@ -88,6 +89,43 @@ template <class T> void def_forms(py::module_& m, const std::string& suffix) {
     m.def(("ior_from_f0" + suffix).c_str(), py::vectorize([](T f0) { return fr::ior_from_f0(f0); }), "f0"_a, "ior_from_f0(f0): the eta > 1 whose F0 is f0.");
     m.def(("f82_tint" + suffix).c_str(), py::vectorize([](T f0, T tint, T c) { return fr::f82_tint(f0, tint, c); }), "f0"_a, "tint"_a, "cos_i"_a,
           "f82_tint(f0, tint, cos_i): the F82-tint form for conductors (Hoffman 2019; Kutz et al. 2021).");
+}
+
+std::string option_text(const std::string& key, const py::handle& v);
+
+// ---- the registry's dispatch ------------------------------------------------------------------
+
+/// F for a model of the registry ("exact", "schlick:0.8", "f82-tint", "constant:0.3", ...) on a
+/// surface given by ior, f0, ior and k, or a named material: glance fresnel's table as an array
+/// (cos_i's shape; a named conductor adds a last axis of 3, R G B).
+py::array_t<double> registry_reflectance(const std::string& model, const py::array_t<double, py::array::forcecast>& cos_i,
+                                         const py::object& ior, const py::object& f0, const py::object& k,
+                                         std::optional<std::string> material) {
+    glance::cli::FresnelArgs args; // glance fresnel's own options and rules (fresnel_surface)
+    args.model = model;
+    const auto number = [](const char* key, const py::object& v) -> std::optional<std::string> {
+        if (v.is_none()) return std::nullopt;
+        return option_text(key, v);
+    };
+    args.ior = number("ior", ior);
+    args.f0 = number("f0", f0);
+    args.k = number("k", k);
+    args.material = material;
+    glance::cli::FresnelSurface s;
+    try {
+        s = glance::cli::fresnel_surface(args);
+    } catch (const glance::Error& e) {
+        throw py::value_error(python_message(glance::cli::message_for(glance::cli::Command::Fresnel, e)));
+    }
+    std::vector<py::ssize_t> shape(cos_i.shape(), cos_i.shape() + cos_i.ndim());
+    if (s.channels == 3) shape.push_back(3);
+    py::array_t<double> out(shape);
+    const double* c = cos_i.data();
+    double* o = out.mutable_data();
+    const std::size_t n = std::size_t(cos_i.size()), m = std::size_t(s.channels);
+    for (std::size_t j = 0; j < n; ++j)
+        for (std::size_t i = 0; i < m; ++i) o[j * m + i] = glance::reflectance(s.choice.model, s.param[i], s.channel[i], c[j]);
+    return out;
 }
 
 // ---- Environment ----------------------------------------------------------------------------
@@ -270,6 +308,12 @@ PYBIND11_MODULE(_glance, m) {
     def_forms<double>(fresnel, "");
     def_forms<float>(fresnel, "_f32"); // glance.fresnel picks these when every array given is float32
 
+    fresnel.def("reflectance", &registry_reflectance, "model"_a, "cos_i"_a, py::kw_only(), "ior"_a = py::none(),
+                "f0"_a = py::none(), "k"_a = py::none(), "material"_a = py::none(),
+                "reflectance(model, cos_i, *, ior=None, f0=None, k=None, material=None): F by a model of the registry "
+                "(exact, cook-torrance, schlick[:F90], conductor, f82-tint[:TINT], constant:K), as `glance fresnel --model` "
+                "computes it, on a dielectric (ior, default 1.5, or f0), a conductor (ior and k) or a named material "
+                "(a conductor adds a last axis: R, G, B).");
     py::list materials;
     for (const glance::OpticalMaterial& mat : glance::optical_materials())
         materials.append(py::dict("name"_a = std::string(mat.name), "conductor"_a = mat.conductor, "ior"_a = mat.ior,
@@ -325,7 +369,7 @@ PYBIND11_MODULE(_glance, m) {
           "radiance.\n\nOptions, as `glance render`'s with snake_case names and the same defaults and checks:\n"
           "  size=(W, H) (800, 800); spp=4; fov=40 (vertical, degrees); camera_pos=(x, y, z) and look_at=(x, y, z) "
           "(default: framing the model); up=(0, 1, 0);\n"
-          "  blend='schlick' (a Fresnel model of the registry: exact, exact-s, exact-p, cook-torrance, schlick, "
+          "  blend='schlick' (a Fresnel model of the registry: exact, cook-torrance, schlick, "
           "schlick:F90, constant:F, ...); ior=1.5 | f0=0.04 | material='gold' (one of them);\n"
           "  diffuse=(r, g, b), specular=(r, g, b), shininess; shadows=False; background='env' | 'transparent' | "
           "'R,G,B'; threads=0 (all cores); max_side, max_pixels.\n"

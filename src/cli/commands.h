@@ -3,6 +3,7 @@
 
 #include "cli.h"
 #include "glance/error.h"
+#include "glance/fresnel_model.h"
 #include "glance/env.h"
 #include "glance/image.h"
 #include "glance/render.h"
@@ -14,6 +15,7 @@
 #include <cstdio>
 #include <unistd.h>
 
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -125,6 +127,17 @@ struct FresnelArgs {
     bool schlick_error = false;
 };
 int do_fresnel(const FresnelArgs& args);
+/// What `glance fresnel` evaluates, from its options: the model (with --f90 folded in), the
+/// surface per channel (a named material, an index, a conductor's eta and k, or an F0) and the
+/// model's parameter per channel, all checked by the registry's rules. The Python module's
+/// glance.fresnel.reflectance reads the same.
+struct FresnelSurface {
+    FresnelChoice choice;
+    int channels = 1; ///< 3 for a named conductor (R, G, B)
+    std::array<ChannelInterface<double>, 3> channel{};
+    std::array<double, 3> param{};
+};
+FresnelSurface fresnel_surface(const FresnelArgs& args);
 
 struct PlotArgs {
     std::string output = "fresnel.svg";

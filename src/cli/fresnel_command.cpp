@@ -157,17 +157,12 @@ int schlick_error_table(const FresnelArgs& a) {
 }
 
 // The surface a table is computed for, one entry per channel (three for a named metal).
-struct Surface {
-    int channels = 1;
-    std::array<fresnel_channel, 3> channel{};
-};
-
 } // namespace
 
-int do_fresnel(const FresnelArgs& a) {
-    if (a.schlick_error) return schlick_error_table(a);
-    const std::string format = format_of(a.format);
-    FresnelChoice choice = parse_fresnel_model(a.model);
+FresnelSurface fresnel_surface(const FresnelArgs& a) {
+    FresnelSurface s;
+    FresnelChoice& choice = s.choice;
+    choice = parse_fresnel_model(a.model);
     const ModelInfo& model = model_info(choice.model);
     if (int(a.ior.has_value()) + int(a.f0.has_value()) + int(a.material.has_value()) > 1)
         throw Error("--ior, --f0 and --material: give only one of them");
@@ -182,7 +177,6 @@ int do_fresnel(const FresnelArgs& a) {
 
     // The surface: a named material, or an index (a conductor when --k is given or the model is
     // for conductors only), or an F0.
-    Surface s;
     const bool conductor_model = model.applies == Applies::Conductors;
     if (a.material) {
         const OpticalMaterial& m = find_material(*a.material);
@@ -215,8 +209,17 @@ int do_fresnel(const FresnelArgs& a) {
     // The model against the surface and its parameter, by the registry's rules, in double.
     check_applies(choice.model, s.channel[0].conductor);
     check_choice(choice);
-    std::array<double, 3> param{};
-    for (int i = 0; i < s.channels; ++i) param[i] = parameter(choice, s.channel[i], i);
+    for (int i = 0; i < s.channels; ++i) s.param[i] = parameter(choice, s.channel[i], i);
+    return s;
+}
+
+int do_fresnel(const FresnelArgs& a) {
+    if (a.schlick_error) return schlick_error_table(a);
+    const std::string format = format_of(a.format);
+    const FresnelSurface s = fresnel_surface(a);
+    const FresnelChoice& choice = s.choice;
+    const ModelInfo& model = model_info(choice.model);
+    const std::array<double, 3>& param = s.param;
     const std::vector<double> angles = parse_angles(a.angles, a.steps);
 
     Table t;

@@ -57,6 +57,36 @@ def test_conductors_equal_the_cli_per_channel(name):
     assert rgb.shape == (2, 3)
 
 
+@pytest.mark.parametrize("model", ["exact", "cook-torrance", "schlick", "schlick:0.8", "constant:0.3", "conductor", "f82-tint"])
+@pytest.mark.parametrize("surface", [["--ior", "1.5"], ["--ior", "0.7"], ["--f0", "0.05"], ["--material", "diamond"]])
+def test_every_registry_model_equals_the_cli_on_dielectrics(model, surface):
+    args = ["--model", model, *surface]
+    r = subprocess.run([GLANCE, "fresnel", "--format", "csv", "--angles", ",".join(map(str, ANGLES)), *args],
+                       capture_output=True, text=True)
+    kw = {surface[0][2:]: (surface[1] if surface[0] == "--material" else float(surface[1]))}
+    name = model
+    if r.returncode != 0:  # a model that does not apply: the same refusal
+        with pytest.raises(ValueError):
+            f.reflectance(name, 0.5, **kw)
+        return
+    rows = list(csv.DictReader(io.StringIO(r.stdout)))
+    cos = np.array([float(row["cos_theta"]) for row in rows])
+    want = np.array([float(row["F"]) for row in rows])
+    assert np.allclose(f.reflectance(name, cos, **kw), want, atol=1e-6, rtol=0)
+
+
+@pytest.mark.parametrize("model", ["exact", "conductor", "schlick", "f82-tint", "f82-tint:0.6", "constant:0.7"])
+def test_every_registry_model_equals_the_cli_on_metals(model):
+    for name in ("gold", "copper"):
+        cos, cli = cli_csv("--model", model, "--material", name)
+        got = f.reflectance(model, cos, material=name)
+        assert got.shape == (len(cos), 3)
+        for i, ch in enumerate("rgb"):
+            assert np.allclose(got[:, i], cli["F_" + ch], atol=1e-6, rtol=0), (name, ch)
+    cos, cli = cli_csv("--model", model, "--ior", "0.2", "--k", "3.6")
+    assert np.allclose(f.reflectance(model, cos, ior=0.2, k=3.6), cli["F"], atol=1e-6, rtol=0)
+
+
 def test_physics_brewster_identities_and_bounds():
     brewster = np.cos(np.arctan(1.5))
     s, p = f.dielectric_sp(brewster, 1.5)
@@ -181,6 +211,10 @@ ENV = glance.Environment.load("default")
     (lambda: glance.write_image("/tmp/x.png", np.zeros((2, 2, 3), np.float32), tonemap="filmic"), ValueError, "filmic"),
     (lambda: f.schlick(0.04), TypeError, "schlick"),
     (lambda: f.conductor(0.5, 0.2), TypeError, "complex"),
+    (lambda: f.reflectance("cook-torrance", 0.5, material="gold"), ValueError, "cook-torrance"),
+    (lambda: f.reflectance("nonsense", 0.5), ValueError, "nonsense"),
+    (lambda: f.reflectance("exact", 0.5, ior=-1), ValueError, "ior"),
+    (lambda: f.reflectance("exact", 0.5, ior=0.2, k=-1), ValueError, "k"),
 ])
 def test_bad_inputs_raise(call, error, mention):
     with pytest.raises(error) as e:
