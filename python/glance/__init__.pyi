@@ -47,6 +47,7 @@ def render(
     shadows: bool = ...,
     background: str = ...,
     threads: int = ...,
+    backend: Literal["cpu", "gl"] = ...,
     max_side: int = ...,
     max_pixels: int = ...,
 ) -> npt.NDArray[np.float32]: ...

@@ -12,6 +12,7 @@
 #include "glance/error.h"
 #include "glance/fresnel.h"
 #include "glance/fresnel_model.h"
+#include "glance/gl.h"
 #include "glance/image.h"
 #include "glance/materials.h"
 #include "glance/render.h"
@@ -230,16 +231,18 @@ glance::cli::RenderArgs render_args(const py::kwargs& options) {
         else if (key == "threads") a.threads = text;
         else if (key == "max_side") a.max_side = text;
         else if (key == "max_pixels") a.max_pixels = text;
+        else if (key == "backend") a.backend = text;
         else
             throw py::type_error("render() got an unexpected keyword argument '" + key +
                                  "' (options: size, spp, fov, camera_pos, look_at, up, blend, ior, f0, diffuse, specular, "
-                                 "shininess, material, shadows, background, threads, max_side, max_pixels)");
+                                 "shininess, material, shadows, background, threads, backend, max_side, max_pixels)");
     }
     return a;
 }
 
 py::array_t<float> render(const glance::Scene& scene, const glance::Environment& env, const py::kwargs& options) {
     const glance::cli::RenderArgs args = render_args(options);
+    if (args.backend != "cpu" && args.backend != "gl") throw py::value_error("backend: '" + args.backend + "' is not cpu or gl");
     std::unique_ptr<glance::ValidSettings> settings;
     glance::cli::RenderJob job;
     try {
@@ -260,8 +263,12 @@ py::array_t<float> render(const glance::Scene& scene, const glance::Environment&
         std::atomic<bool> done{false};
         std::thread worker([&] {
             try {
-                const glance::SceneAccel accel(scene, job.settings.runtime.threads);
-                image = glance::render(accel, env, *settings);
+                if (args.backend == "gl") {
+                    image = glance::render_gl(scene, env, *settings); // headless EGL (glance/gl.h)
+                } else {
+                    const glance::SceneAccel accel(scene, job.settings.runtime.threads);
+                    image = glance::render(accel, env, *settings);
+                }
             } catch (...) {
                 failure = std::current_exception();
             }
@@ -372,7 +379,9 @@ PYBIND11_MODULE(_glance, m) {
           "  blend='schlick' (a Fresnel model of the registry: exact, cook-torrance, schlick, "
           "schlick:F90, constant:F, ...); ior=1.5 | f0=0.04 | material='gold' (one of them);\n"
           "  diffuse=(r, g, b), specular=(r, g, b), shininess; shadows=False; background='env' | 'transparent' | "
-          "'R,G,B'; threads=0 (all cores); max_side, max_pixels.\n"
+          "'R,G,B'; threads=0 (all cores); backend='cpu' (Embree) | 'gl' (OpenGL 3.3, headless); max_side, max_pixels.\n"
+          "The model, the map's range and rotation, and the exposure and tone map belong to Scene.load, "
+          "Environment.load and write_image.\n"
           "The GIL is released while rendering; Ctrl-C raises KeyboardInterrupt.");
     m.def(
         "write_image",

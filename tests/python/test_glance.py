@@ -173,6 +173,17 @@ def test_render_equals_the_cli_pfm_bit_for_bit(model, options, flags):
     assert np.array_equal(img, cli)
 
 
+def test_gl_backend_equals_the_cli_gl_backend():
+    with tempfile.TemporaryDirectory() as d:
+        out = os.path.join(d, "gl.pfm")
+        subprocess.run([GLANCE, "render", "sphere", "--backend", "gl", "--size", "48x32", "--spp", "2", "-q", "-o", out], check=True)
+        cli = read_pfm(out)
+    img = glance.render(glance.Scene.load("sphere"), glance.Environment.load("default"), size=(48, 32), spp=2, backend="gl")
+    assert np.array_equal(img, cli)
+    cpu = glance.render(glance.Scene.load("sphere"), glance.Environment.load("default"), size=(48, 32), spp=2)
+    assert np.mean(np.abs(img - cpu)) < 0.02 * np.mean(cpu)  # the two backends agree (tests/gl proves it closely)
+
+
 def test_transparent_background_has_alpha_and_write_image_round_trips():
     img = glance.render(glance.Scene.load("sphere"), glance.Environment.load("default"), size=(32, 24), spp=1,
                         background="transparent")
@@ -201,6 +212,7 @@ ENV = glance.Environment.load("default")
     (lambda: glance.render(SCENE, ENV, camera_pos=(0, 0, 0), look_at=(0, 0, 0)), ValueError, "camera"),
     (lambda: glance.render(SCENE, ENV, camera_pos=(0, "a", 0)), ValueError, "camera_pos"),
     (lambda: glance.render(SCENE, ENV, colour=1), TypeError, "colour"),
+    (lambda: glance.render(SCENE, ENV, backend="vulkan"), ValueError, "backend"),
     (lambda: glance.Scene.load("/nonexistent/model.obj"), OSError, "cannot open"),
     (lambda: glance.Environment.load("/nonexistent/map.hdr"), OSError, "cannot open"),
     (lambda: glance.Environment.load("default", range="medium"), ValueError, "range"),
@@ -242,5 +254,5 @@ def test_ctrl_c_interrupts_a_render():
 def test_help_lists_every_option():
     doc = glance.render.__doc__
     for option in ("size", "spp", "fov", "camera_pos", "look_at", "up", "blend", "ior", "f0", "material", "diffuse",
-                   "specular", "shininess", "shadows", "background", "threads"):
+                   "specular", "shininess", "shadows", "background", "threads", "backend"):
         assert option in doc, option
