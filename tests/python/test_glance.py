@@ -234,6 +234,29 @@ def test_bad_inputs_raise(call, error, mention):
     assert mention in str(e.value)
 
 
+def test_random_options_raise_or_render_never_crash():
+    # The binding's own part (keyword to option text) under random keys, types and values: every
+    # call renders or raises ValueError / TypeError; a crash would take the test process with it.
+    rng = np.random.default_rng(11)
+    keys = ["size", "spp", "fov", "camera_pos", "look_at", "up", "blend", "ior", "f0", "material", "diffuse",
+            "specular", "shininess", "shadows", "background", "threads", "backend", "max_side", "max_pixels", "nope"]
+    values = [0, 1, -1, 2, 1e308, -1e-308, float("nan"), float("inf"), True, "", "x", "1,2", "1x1", "schlick:2",
+              (1,), (8, 8), (0, 0, 1), (1, 2, 3, 4), [0.5, 0.5, 0.5], ("a", 1), None, b"bytes", {"a": 1}, 2**70]
+    outcomes = {"rendered": 0, "ValueError": 0, "TypeError": 0}
+    for _ in range(300):
+        opts = {str(rng.choice(keys)): values[rng.integers(len(values))] for _ in range(rng.integers(1, 4))}
+        opts.setdefault("size", (8, 6))
+        opts.setdefault("spp", 1)
+        try:
+            img = glance.render(SCENE, ENV, **opts)
+            assert img.ndim == 3 and img.shape[2] in (3, 4)
+            outcomes["rendered"] += 1
+        except (ValueError, TypeError) as e:
+            assert str(e) and "\n" not in str(e)
+            outcomes[type(e).__name__] += 1
+    assert all(outcomes.values()), outcomes
+
+
 def test_ctrl_c_interrupts_a_render():
     # A long render in a child Python, SIGINT after 0.5 s: KeyboardInterrupt, promptly, no crash.
     code = ("import glance, os, signal, threading, time\n"
