@@ -70,25 +70,40 @@ template <class F> auto reading(F&& f) {
 // ---- Fresnel, vectorised ------------------------------------------------------------------
 
 template <class T> void def_forms(py::module_& m, const std::string& suffix) {
-    m.def(("dielectric" + suffix).c_str(), py::vectorize([](T c, T eta) { return fr::dielectric(c, eta); }), "cos_i"_a, "eta"_a,
-          "dielectric(cos_i, eta): unpolarised reflectance (s + p) / 2 of a dielectric, exact (Snell's law, total internal reflection).");
-    m.def(("_dielectric_s" + suffix).c_str(), py::vectorize([](T c, T eta) { return fr::dielectric_sp(c, eta).s; }), "cos_i"_a, "eta"_a);
-    m.def(("_dielectric_p" + suffix).c_str(), py::vectorize([](T c, T eta) { return fr::dielectric_sp(c, eta).p; }), "cos_i"_a, "eta"_a);
-    m.def(("refracted_cos" + suffix).c_str(), py::vectorize([](T c, T eta) { return fr::refracted_cos(c, eta); }), "cos_i"_a, "eta"_a,
+    m.def(("dielectric" + suffix).c_str(), py::vectorize([](T c, T eta) { return fr::dielectric(c, eta); }), "cos_i"_a,
+          "eta"_a,
+          "dielectric(cos_i, eta): unpolarised reflectance (s + p) / 2 of a dielectric, exact (Snell's law, total "
+          "internal reflection).");
+    m.def(("_dielectric_s" + suffix).c_str(), py::vectorize([](T c, T eta) { return fr::dielectric_sp(c, eta).s; }),
+          "cos_i"_a, "eta"_a);
+    m.def(("_dielectric_p" + suffix).c_str(), py::vectorize([](T c, T eta) { return fr::dielectric_sp(c, eta).p; }),
+          "cos_i"_a, "eta"_a);
+    m.def(("refracted_cos" + suffix).c_str(), py::vectorize([](T c, T eta) { return fr::refracted_cos(c, eta); }),
+          "cos_i"_a, "eta"_a,
           "refracted_cos(cos_i, eta): cosine of the refracted angle by Snell's law (0 past the critical angle).");
-    m.def(("cook_torrance" + suffix).c_str(), py::vectorize([](T c, T eta) { return fr::cook_torrance(c, eta); }), "cos_i"_a, "eta"_a,
+    m.def(("cook_torrance" + suffix).c_str(), py::vectorize([](T c, T eta) { return fr::cook_torrance(c, eta); }),
+          "cos_i"_a, "eta"_a,
           "cook_torrance(cos_i, eta): Cook and Torrance's closed form (1982), g = sqrt(eta^2 + c^2 - 1).");
-    m.def(("_schlick2" + suffix).c_str(), py::vectorize([](T f0, T c) { return fr::schlick(f0, c); }), "f0"_a, "cos_i"_a);
-    m.def(("_schlick3" + suffix).c_str(), py::vectorize([](T f0, T f90, T c) { return fr::schlick(f0, f90, c); }), "f0"_a, "f90"_a, "cos_i"_a);
-    m.def(("schlick_dielectric" + suffix).c_str(), py::vectorize([](T c, T eta) { return fr::schlick_dielectric(c, eta); }), "cos_i"_a, "eta"_a,
-          "schlick_dielectric(cos_i, eta): Schlick's approximation with F0 = f0_from_ior(eta), and total internal reflection.");
-    m.def(("_conductor" + suffix).c_str(), py::vectorize([](T c, T eta, T k) { return fr::conductor(c, eta, k); }), "cos_i"_a, "eta"_a, "k"_a);
-    m.def(("_conductor_s" + suffix).c_str(), py::vectorize([](T c, T eta, T k) { return fr::conductor_sp(c, eta, k).s; }), "cos_i"_a, "eta"_a, "k"_a);
-    m.def(("_conductor_p" + suffix).c_str(), py::vectorize([](T c, T eta, T k) { return fr::conductor_sp(c, eta, k).p; }), "cos_i"_a, "eta"_a, "k"_a);
+    m.def(("_schlick2" + suffix).c_str(), py::vectorize([](T f0, T c) { return fr::schlick(f0, c); }), "f0"_a,
+          "cos_i"_a);
+    m.def(("_schlick3" + suffix).c_str(), py::vectorize([](T f0, T f90, T c) { return fr::schlick(f0, f90, c); }),
+          "f0"_a, "f90"_a, "cos_i"_a);
+    m.def(("schlick_dielectric" + suffix).c_str(),
+          py::vectorize([](T c, T eta) { return fr::schlick_dielectric(c, eta); }), "cos_i"_a, "eta"_a,
+          "schlick_dielectric(cos_i, eta): Schlick's approximation with F0 = f0_from_ior(eta), and total internal "
+          "reflection.");
+    m.def(("_conductor" + suffix).c_str(), py::vectorize([](T c, T eta, T k) { return fr::conductor(c, eta, k); }),
+          "cos_i"_a, "eta"_a, "k"_a);
+    m.def(("_conductor_s" + suffix).c_str(),
+          py::vectorize([](T c, T eta, T k) { return fr::conductor_sp(c, eta, k).s; }), "cos_i"_a, "eta"_a, "k"_a);
+    m.def(("_conductor_p" + suffix).c_str(),
+          py::vectorize([](T c, T eta, T k) { return fr::conductor_sp(c, eta, k).p; }), "cos_i"_a, "eta"_a, "k"_a);
     m.def(("f0_from_ior" + suffix).c_str(), py::vectorize([](T eta) { return fr::f0_from_ior(eta); }), "eta"_a,
           "f0_from_ior(eta): reflectance at normal incidence, ((eta - 1) / (eta + 1))^2.");
-    m.def(("ior_from_f0" + suffix).c_str(), py::vectorize([](T f0) { return fr::ior_from_f0(f0); }), "f0"_a, "ior_from_f0(f0): the eta > 1 whose F0 is f0.");
-    m.def(("f82_tint" + suffix).c_str(), py::vectorize([](T f0, T tint, T c) { return fr::f82_tint(f0, tint, c); }), "f0"_a, "tint"_a, "cos_i"_a,
+    m.def(("ior_from_f0" + suffix).c_str(), py::vectorize([](T f0) { return fr::ior_from_f0(f0); }), "f0"_a,
+          "ior_from_f0(f0): the eta > 1 whose F0 is f0.");
+    m.def(("f82_tint" + suffix).c_str(), py::vectorize([](T f0, T tint, T c) { return fr::f82_tint(f0, tint, c); }),
+          "f0"_a, "tint"_a, "cos_i"_a,
           "f82_tint(f0, tint, cos_i): the F82-tint form for conductors (Hoffman 2019; Kutz et al. 2021).");
 }
 
@@ -99,8 +114,9 @@ std::string option_text(const std::string& key, const py::handle& v);
 /// F for a model of the registry ("exact", "schlick:0.8", "f82-tint", "constant:0.3", ...) on a
 /// surface given by ior, f0, ior and k, or a named material: glance fresnel's table as an array
 /// (cos_i's shape; a named conductor adds a last axis of 3, R G B).
-py::array_t<double> registry_reflectance(const std::string& model, const py::array_t<double, py::array::forcecast>& cos_i,
-                                         const py::object& ior, const py::object& f0, const py::object& k,
+py::array_t<double> registry_reflectance(const std::string& model,
+                                         const py::array_t<double, py::array::forcecast>& cos_i, const py::object& ior,
+                                         const py::object& f0, const py::object& k,
                                          std::optional<std::string> material) {
     glance::cli::FresnelArgs args; // glance fresnel's own options and rules (fresnel_surface)
     args.model = model;
@@ -125,7 +141,8 @@ py::array_t<double> registry_reflectance(const std::string& model, const py::arr
     double* o = out.mutable_data();
     const std::size_t n = std::size_t(cos_i.size()), m = std::size_t(s.channels);
     for (std::size_t j = 0; j < n; ++j)
-        for (std::size_t i = 0; i < m; ++i) o[j * m + i] = glance::reflectance(s.choice.model, s.param[i], s.channel[i], c[j]);
+        for (std::size_t i = 0; i < m; ++i)
+            o[j * m + i] = glance::reflectance(s.choice.model, s.param[i], s.channel[i], c[j]);
     return out;
 }
 
@@ -146,8 +163,8 @@ py::array_t<float> vec3(glm::vec3 v) {
 
 py::dict light_of(const glance::Environment& env) {
     const glance::EnvLight& l = env.light();
-    return py::dict("direction"_a = vec3(l.direction), "irradiance"_a = vec3(l.irradiance), "colour"_a = vec3(l.colour()),
-                    "intensity"_a = l.intensity(), "solid_angle_sr"_a = l.solid_angle);
+    return py::dict("direction"_a = vec3(l.direction), "irradiance"_a = vec3(l.irradiance),
+                    "colour"_a = vec3(l.colour()), "intensity"_a = l.intensity(), "solid_angle_sr"_a = l.solid_angle);
 }
 
 /// The fields of `glance info MAP --json`.
@@ -166,9 +183,12 @@ py::array_t<float> image_array(const glance::Image& img) {
     return a;
 }
 
-py::array_t<float> lookup(const glance::Environment& env, const py::array_t<float, py::array::c_style | py::array::forcecast>& dirs) {
+py::array_t<float> lookup(const glance::Environment& env,
+                          const py::array_t<float, py::array::c_style | py::array::forcecast>& dirs) {
     if (dirs.ndim() != 2 || dirs.shape(1) != 3)
-        throw py::value_error("directions: an N x 3 array is needed, not one of shape " + std::string(py::str(py::tuple(py::cast(std::vector<py::ssize_t>(dirs.shape(), dirs.shape() + dirs.ndim()))))));
+        throw py::value_error("directions: an N x 3 array is needed, not one of shape " +
+                              std::string(py::str(py::tuple(
+                                  py::cast(std::vector<py::ssize_t>(dirs.shape(), dirs.shape() + dirs.ndim()))))));
     const py::ssize_t n = dirs.shape(0);
     py::array_t<float> out({n, py::ssize_t(3)});
     const float* in = dirs.data();
@@ -176,7 +196,8 @@ py::array_t<float> lookup(const glance::Environment& env, const py::array_t<floa
     for (py::ssize_t i = 0; i < n; ++i) {
         const glm::vec3 d(in[3 * i], in[3 * i + 1], in[3 * i + 2]);
         const float len = glm::length(d);
-        if (!(len > 0.0f) || !std::isfinite(len)) throw py::value_error("directions: row " + std::to_string(i) + " is not a finite, non-zero vector");
+        if (!(len > 0.0f) || !std::isfinite(len))
+            throw py::value_error("directions: row " + std::to_string(i) + " is not a finite, non-zero vector");
         const glm::vec3 r = env.radiance(d / len);
         for (int c = 0; c < 3; ++c) o[3 * i + c] = r[c];
     }
@@ -201,7 +222,8 @@ std::string option_text(const std::string& key, const py::handle& v) {
         }
         return text;
     }
-    throw py::value_error(key + ": " + std::string(py::str(py::type::of(v).attr("__name__"))) + " is not a value for it");
+    throw py::value_error(key + ": " + std::string(py::str(py::type::of(v).attr("__name__"))) +
+                          " is not a value for it");
 }
 
 glance::cli::RenderArgs render_args(const py::kwargs& options) {
@@ -214,35 +236,55 @@ glance::cli::RenderArgs render_args(const py::kwargs& options) {
             continue;
         }
         const std::string text = option_text(key, v);
-        if (key == "size") a.size = text;
-        else if (key == "spp") a.spp = text;
-        else if (key == "fov") a.fov = text;
-        else if (key == "camera_pos") a.camera_pos = text;
-        else if (key == "look_at") a.look_at = text;
-        else if (key == "up") a.up = text;
-        else if (key == "blend") a.blend = text;
-        else if (key == "ior") a.ior = text;
-        else if (key == "f0") a.f0 = text;
-        else if (key == "diffuse") a.diffuse = text;
-        else if (key == "specular") a.specular = text;
-        else if (key == "shininess") a.shininess = text;
-        else if (key == "material") a.material = text;
-        else if (key == "background") a.background = text;
-        else if (key == "threads") a.threads = text;
-        else if (key == "max_side") a.max_side = text;
-        else if (key == "max_pixels") a.max_pixels = text;
-        else if (key == "backend") a.backend = text;
+        if (key == "size")
+            a.size = text;
+        else if (key == "spp")
+            a.spp = text;
+        else if (key == "fov")
+            a.fov = text;
+        else if (key == "camera_pos")
+            a.camera_pos = text;
+        else if (key == "look_at")
+            a.look_at = text;
+        else if (key == "up")
+            a.up = text;
+        else if (key == "blend")
+            a.blend = text;
+        else if (key == "ior")
+            a.ior = text;
+        else if (key == "f0")
+            a.f0 = text;
+        else if (key == "diffuse")
+            a.diffuse = text;
+        else if (key == "specular")
+            a.specular = text;
+        else if (key == "shininess")
+            a.shininess = text;
+        else if (key == "material")
+            a.material = text;
+        else if (key == "background")
+            a.background = text;
+        else if (key == "threads")
+            a.threads = text;
+        else if (key == "max_side")
+            a.max_side = text;
+        else if (key == "max_pixels")
+            a.max_pixels = text;
+        else if (key == "backend")
+            a.backend = text;
         else
-            throw py::type_error("render() got an unexpected keyword argument '" + key +
-                                 "' (options: size, spp, fov, camera_pos, look_at, up, blend, ior, f0, diffuse, specular, "
-                                 "shininess, material, shadows, background, threads, backend, max_side, max_pixels)");
+            throw py::type_error(
+                "render() got an unexpected keyword argument '" + key +
+                "' (options: size, spp, fov, camera_pos, look_at, up, blend, ior, f0, diffuse, specular, "
+                "shininess, material, shadows, background, threads, backend, max_side, max_pixels)");
     }
     return a;
 }
 
 py::array_t<float> render(const glance::Scene& scene, const glance::Environment& env, const py::kwargs& options) {
     const glance::cli::RenderArgs args = render_args(options);
-    if (args.backend != "cpu" && args.backend != "gl") throw py::value_error("backend: '" + args.backend + "' is not cpu or gl");
+    if (args.backend != "cpu" && args.backend != "gl")
+        throw py::value_error("backend: '" + args.backend + "' is not cpu or gl");
     std::unique_ptr<glance::ValidSettings> settings;
     glance::cli::RenderJob job;
     try {
@@ -311,23 +353,26 @@ PYBIND11_MODULE(_glance, m) {
     m.attr("__version__") = glance::version();
     py::register_exception<FileError>(m, "_FileError", PyExc_OSError);
 
-    py::module_ fresnel = m.def_submodule("fresnel", "Every Fresnel form of glance/fresnel.h, vectorised over numpy arrays.");
+    py::module_ fresnel =
+        m.def_submodule("fresnel", "Every Fresnel form of glance/fresnel.h, vectorised over numpy arrays.");
     def_forms<double>(fresnel, "");
     def_forms<float>(fresnel, "_f32"); // glance.fresnel picks these when every array given is float32
 
-    fresnel.def("reflectance", &registry_reflectance, "model"_a, "cos_i"_a, py::kw_only(), "ior"_a = py::none(),
-                "f0"_a = py::none(), "k"_a = py::none(), "material"_a = py::none(),
-                "reflectance(model, cos_i, *, ior=None, f0=None, k=None, material=None): F by a model of the registry "
-                "(exact, cook-torrance, schlick[:F90], conductor, f82-tint[:TINT], constant:K), as `glance fresnel --model` "
-                "computes it, on a dielectric (ior, default 1.5, or f0), a conductor (ior and k) or a named material "
-                "(a conductor adds a last axis: R, G, B).");
+    fresnel.def(
+        "reflectance", &registry_reflectance, "model"_a, "cos_i"_a, py::kw_only(), "ior"_a = py::none(),
+        "f0"_a = py::none(), "k"_a = py::none(), "material"_a = py::none(),
+        "reflectance(model, cos_i, *, ior=None, f0=None, k=None, material=None): F by a model of the registry "
+        "(exact, cook-torrance, schlick[:F90], conductor, f82-tint[:TINT], constant:K), as `glance fresnel --model` "
+        "computes it, on a dielectric (ior, default 1.5, or f0), a conductor (ior and k) or a named material "
+        "(a conductor adds a last axis: R, G, B).");
     py::list materials;
     for (const glance::OpticalMaterial& mat : glance::optical_materials())
         materials.append(py::dict("name"_a = std::string(mat.name), "conductor"_a = mat.conductor, "ior"_a = mat.ior,
                                   "eta"_a = vec3(mat.eta), "k"_a = vec3(mat.k), "source"_a = std::string(mat.source)));
     fresnel.attr("_materials") = materials;
 
-    py::class_<glance::Environment>(m, "Environment", "An environment map with its light and ambient SH (glance/env.h).")
+    py::class_<glance::Environment>(m, "Environment",
+                                    "An environment map with its light and ambient SH (glance/env.h).")
         .def_static(
             "load",
             [](const std::string& path, const std::string& range, float rotate) {
@@ -338,7 +383,9 @@ PYBIND11_MODULE(_glance, m) {
             "path"_a, "range"_a = "hdr", "rotate"_a = 0.0f,
             "Loads a map (.hdr .exr .pfm .png .jpg) or 'default' (the built-in sky); range 'ldr' is the note's "
             "8-bit version; rotate turns it about +Y in degrees.")
-        .def_property_readonly("light", &light_of, "The light at the map's brightest point: direction, irradiance, colour, intensity, solid_angle_sr.")
+        .def_property_readonly(
+            "light", &light_of,
+            "The light at the map's brightest point: direction, irradiance, colour, intensity, solid_angle_sr.")
         .def_property_readonly(
             "sh",
             [](const glance::Environment& e) {
@@ -348,13 +395,15 @@ PYBIND11_MODULE(_glance, m) {
                 return a;
             },
             "The ambient irradiance's 9 SH coefficients (9 x 3, RGB), map space, without the light's region.")
-        .def_property_readonly("image", [](const glance::Environment& e) { return image_array(e.image()); },
-                               "The map as a float32 H x W x 3 array of linear radiance.")
-        .def("lookup", &lookup, "directions"_a, "Radiance (N x 3) toward each of N world directions (N x 3), as a mirror sees it.")
+        .def_property_readonly(
+            "image", [](const glance::Environment& e) { return image_array(e.image()); },
+            "The map as a float32 H x W x 3 array of linear radiance.")
+        .def("lookup", &lookup, "directions"_a,
+             "Radiance (N x 3) toward each of N world directions (N x 3), as a mirror sees it.")
         .def("info", &info_of, "The fields of `glance info MAP --json`.")
         .def("__repr__", [](const glance::Environment& e) {
-            return "<glance.Environment '" + glance::printable(e.name()) + "' " + std::to_string(e.image().width) + "x" +
-                   std::to_string(e.image().height) + ">";
+            return "<glance.Environment '" + glance::printable(e.name()) + "' " + std::to_string(e.image().width) +
+                   "x" + std::to_string(e.image().height) + ">";
         });
 
     py::class_<glance::Scene>(m, "Scene", "Triangle meshes and spheres (glance/scene.h).")
@@ -366,27 +415,30 @@ PYBIND11_MODULE(_glance, m) {
             },
             "path"_a, "Loads .obj, .gltf, .glb, or a built-in model: 'sphere', 'torus', 'teapot'.")
         .def_property_readonly("triangles", &glance::Scene::triangle_count, "How many triangles.")
-        .def_property_readonly("spheres", [](const glance::Scene& s) { return s.spheres.size(); }, "How many spheres.")
+        .def_property_readonly(
+            "spheres", [](const glance::Scene& s) { return s.spheres.size(); }, "How many spheres.")
         .def("__repr__", [](const glance::Scene& s) {
-            return "<glance.Scene " + std::to_string(s.triangle_count()) + " triangles, " + std::to_string(s.spheres.size()) + " spheres>";
+            return "<glance.Scene " + std::to_string(s.triangle_count()) + " triangles, " +
+                   std::to_string(s.spheres.size()) + " spheres>";
         });
 
-    m.def("render", &render, "scene"_a, "env"_a,
-          "render(scene, env, **options) -> float32 H x W x 3 (x 4 with background='transparent') array of linear "
-          "radiance.\n\nOptions, as `glance render`'s with snake_case names and the same defaults and checks:\n"
-          "  size=(W, H) (800, 800); spp=4; fov=40 (vertical, degrees); camera_pos=(x, y, z) and look_at=(x, y, z) "
-          "(default: framing the model); up=(0, 1, 0);\n"
-          "  blend='schlick' (a Fresnel model of the registry: exact, cook-torrance, schlick, "
-          "schlick:F90, constant:F, ...); ior=1.5 | f0=0.04 | material='gold' (one of them);\n"
-          "  diffuse=(r, g, b), specular=(r, g, b), shininess; shadows=False; background='env' | 'transparent' | "
-          "'R,G,B'; threads=0 (all cores); backend='cpu' (Embree) | 'gl' (OpenGL 3.3, headless); max_side, max_pixels.\n"
-          "The model, the map's range and rotation, and the exposure and tone map belong to Scene.load, "
-          "Environment.load and write_image.\n"
-          "The GIL is released while rendering; Ctrl-C raises KeyboardInterrupt.");
+    m.def(
+        "render", &render, "scene"_a, "env"_a,
+        "render(scene, env, **options) -> float32 H x W x 3 (x 4 with background='transparent') array of linear "
+        "radiance.\n\nOptions, as `glance render`'s with snake_case names and the same defaults and checks:\n"
+        "  size=(W, H) (800, 800); spp=4; fov=40 (vertical, degrees); camera_pos=(x, y, z) and look_at=(x, y, z) "
+        "(default: framing the model); up=(0, 1, 0);\n"
+        "  blend='schlick' (a Fresnel model of the registry: exact, cook-torrance, schlick, "
+        "schlick:F90, constant:F, ...); ior=1.5 | f0=0.04 | material='gold' (one of them);\n"
+        "  diffuse=(r, g, b), specular=(r, g, b), shininess; shadows=False; background='env' | 'transparent' | "
+        "'R,G,B'; threads=0 (all cores); backend='cpu' (Embree) | 'gl' (OpenGL 3.3, headless); max_side, max_pixels.\n"
+        "The model, the map's range and rotation, and the exposure and tone map belong to Scene.load, "
+        "Environment.load and write_image.\n"
+        "The GIL is released while rendering; Ctrl-C raises KeyboardInterrupt.");
     m.def(
         "write_image",
-        [](const std::string& path, const py::array_t<float, py::array::c_style | py::array::forcecast>& a, float exposure,
-           const std::string& tonemap) {
+        [](const std::string& path, const py::array_t<float, py::array::c_style | py::array::forcecast>& a,
+           float exposure, const std::string& tonemap) {
             glance::WriteOptions o;
             o.exposure = exposure;
             try {
