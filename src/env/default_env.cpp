@@ -8,10 +8,9 @@
 // sun's edge are supersampled 4 × 4 so the disk is antialiased.
 #include "glance/angles.h"
 #include "glance/env.h"
+#include "rows.h"
 
 #include <glm/glm.hpp>
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <cmath>
@@ -55,26 +54,24 @@ Image make_default_environment(int width) {
     const float cos_near = std::cos(radians(kSunRadiusDeg + 2.0f * texel_deg));
     const glm::vec3 sun_colour = glm::vec3(1.0f, 0.96f, 0.90f) * kSunRadiance;
     // Texels are independent: rows in parallel give the same image on any number of threads.
-    tbb::parallel_for(tbb::blocked_range<int>(0, h), [&](const tbb::blocked_range<int>& rows) {
-        for (int j = rows.begin(); j < rows.end(); ++j)
-            for (int i = 0; i < w; ++i) {
-                const glm::vec3 d = uv_to_direction({(i + 0.5f) / w, (j + 0.5f) / h});
-                glm::vec3 c = sky(d);
-                if (glm::dot(d, sun) > cos_near) { // near the sun: area coverage by 4 × 4 samples
-                    float covered = 0.0f;
-                    for (int sy = 0; sy < 4; ++sy)
-                        for (int sx = 0; sx < 4; ++sx) {
-                            const glm::vec3 ds =
-                                uv_to_direction({(i + (sx + 0.5f) / 4) / w, (j + (sy + 0.5f) / 4) / h});
-                            covered += glm::dot(ds, sun) > cos_radius ? 1.0f / 16.0f : 0.0f;
-                        }
-                    c = c * (1.0f - covered) + sun_colour * covered;
-                }
-                float* p = img.at(i, j);
-                p[0] = c.x;
-                p[1] = c.y;
-                p[2] = c.z;
+    detail::for_each_row(h, [&](int j) {
+        for (int i = 0; i < w; ++i) {
+            const glm::vec3 d = uv_to_direction({(i + 0.5f) / w, (j + 0.5f) / h});
+            glm::vec3 c = sky(d);
+            if (glm::dot(d, sun) > cos_near) { // near the sun: area coverage by 4 × 4 samples
+                float covered = 0.0f;
+                for (int sy = 0; sy < 4; ++sy)
+                    for (int sx = 0; sx < 4; ++sx) {
+                        const glm::vec3 ds = uv_to_direction({(i + (sx + 0.5f) / 4) / w, (j + (sy + 0.5f) / 4) / h});
+                        covered += glm::dot(ds, sun) > cos_radius ? 1.0f / 16.0f : 0.0f;
+                    }
+                c = c * (1.0f - covered) + sun_colour * covered;
             }
+            float* p = img.at(i, j);
+            p[0] = c.x;
+            p[1] = c.y;
+            p[2] = c.z;
+        }
     });
     return img;
 }

@@ -14,10 +14,9 @@
 //     the whole region treated as one distant light); solid angle = Σ_region ω.
 #include "glance/angles.h"
 #include "light_search.h"
+#include "rows.h"
 
 #include <glm/glm.hpp>
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <cmath>
@@ -30,15 +29,6 @@ namespace {
 constexpr float kRegionThreshold = 0.05f; // of the blurred peak
 constexpr float kRegionRadiusDeg = 10.0f;
 constexpr double kBinomial[5] = {1, 4, 6, 4, 1};
-
-// Every loop over the map's rows below runs in parallel (in the caller's TBB arena) where each
-// row's result is its own; sums across rows are then taken serially in row order, so the results
-// are the same bits on any number of threads as on one.
-template <class Body> void for_each_row(int h, const Body& body) {
-    tbb::parallel_for(tbb::blocked_range<int>(0, h), [&](const tbb::blocked_range<int>& rows) {
-        for (int j = rows.begin(); j < rows.end(); ++j) body(j);
-    });
-}
 
 } // namespace
 
@@ -72,11 +62,11 @@ LightRegion find_light(const Image& map, const std::vector<float>& y) {
         };
         const auto wrapped = [w](int i) { return (i % w + w) % w; };
         const auto inside = [](int i) { return i; };
-        for (int i = 0; i < w; ++i) {
-            if (i == 2 && w > 4) i = w - 2; // the interior is done below, without the modulo
-            blur(i, wrapped);
-        }
+        // The first and last two texels reach across the seam; the interior needs no modulo.
+        const int edge = std::min(2, w);
+        for (int i = 0; i < edge; ++i) blur(i, wrapped);
         for (int i = 2; i < w - 2; ++i) blur(i, inside);
+        for (int i = std::max(edge, w - 2); i < w; ++i) blur(i, wrapped);
     });
     // The vertical pass, each row's first maximum; then the first row holding the largest.
     std::vector<double> row_best(h, -1.0);

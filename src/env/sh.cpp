@@ -1,10 +1,9 @@
 #include "glance/env.h"
 
 #include "light_search.h"
+#include "rows.h"
 
 #include <glm/glm.hpp>
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <cmath>
@@ -27,20 +26,18 @@ IrradianceSH project_sh(const Image& map, const std::vector<std::uint8_t>& mask)
     // Each row's sums in parallel, then the rows added in order: the same bits on any number of
     // threads.
     std::vector<std::array<glm::dvec3, 9>> rows(h);
-    tbb::parallel_for(tbb::blocked_range<int>(0, h), [&](const tbb::blocked_range<int>& range) {
-        for (int j = range.begin(); j < range.end(); ++j) {
-            const double theta = (double(j) + 0.5) / h * std::numbers::pi;
-            const float st = float(std::sin(theta)), ct = float(std::cos(theta));
-            std::array<glm::dvec3, 9> row{};
-            for (int i = 0; i < w; ++i) {
-                if (mask[std::size_t(j) * w + i]) continue;
-                const float* p = map.at(i, j);
-                const glm::dvec3 l(p[0], p[1], p[2]);
-                const std::array<float, 9> y = sh_basis({st * cos_phi[i], ct, st * sin_phi[i]});
-                for (int k = 0; k < 9; ++k) row[k] += double(y[k]) * l;
-            }
-            rows[j] = row;
+    for_each_row(h, [&](int j) {
+        const double theta = (double(j) + 0.5) / h * std::numbers::pi;
+        const float st = float(std::sin(theta)), ct = float(std::cos(theta));
+        std::array<glm::dvec3, 9> row{};
+        for (int i = 0; i < w; ++i) {
+            if (mask[std::size_t(j) * w + i]) continue;
+            const float* p = map.at(i, j);
+            const glm::dvec3 l(p[0], p[1], p[2]);
+            const std::array<float, 9> y = sh_basis({st * cos_phi[i], ct, st * sin_phi[i]});
+            for (int k = 0; k < 9; ++k) row[k] += double(y[k]) * l;
         }
+        rows[j] = row;
     });
     std::array<glm::dvec3, 9> acc{};
     for (int j = 0; j < h; ++j) {
