@@ -164,9 +164,11 @@ class Stopwatch {
         last_ = now;
         return s;
     }
+    /// From the start to the last lap: the sum of the laps.
+    double total() const { return std::chrono::duration<double>(last_ - start_).count(); }
 
   private:
-    std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+    std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now(), last_ = start_;
 };
 
 /// The model (with its BVH for the CPU backend) and the map, loaded side by side in the run's
@@ -255,7 +257,7 @@ int do_render(const RenderArgs& a) {
                                               : check_output_image(a.output, a, job);
     stages.emplace_back("setup", clock.lap());
     Inputs in(a, job, job.range, !gl);
-    const double loading = clock.lap(); // the three stages below overlap: their sum can exceed it
+    const double loading = clock.lap(); // the three stages below overlap: their sum can exceed it, and the total counts this
     stages.emplace_back("load_model", in.model_s);
     stages.emplace_back("load_env", in.env_s);
     if (!gl) stages.emplace_back("bvh", in.bvh_s);
@@ -277,15 +279,9 @@ int do_render(const RenderArgs& a) {
     }
     if (a.timings) {
         std::string line = "{";
-        double total = loading;
-        for (const auto& [name, s] : stages) {
-            line += fmt::format("\"{}\": {}, ", name, json_number(s, 6, true));
-            const bool overlapped = std::string_view(name) == "load_model" || std::string_view(name) == "load_env" ||
-                                    std::string_view(name) == "bvh";
-            if (!overlapped) total += s;
-        }
+        for (const auto& [name, s] : stages) line += fmt::format("\"{}\": {}, ", name, json_number(s, 6, true));
         line += fmt::format("\"loading\": {}, ", json_number(loading, 6, true));
-        fmt::print(stderr, "timings: {}\"total\": {}, \"megapixels\": {}}}\n", line, json_number(total, 6, true),
+        fmt::print(stderr, "timings: {}\"total\": {}, \"megapixels\": {}}}\n", line, json_number(clock.total(), 6, true),
                    json_number(double(job.settings.film.width) * job.settings.film.height / 1e6, 6, true));
     }
     return 0;
