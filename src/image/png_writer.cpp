@@ -33,9 +33,13 @@ void put_bytes(std::vector<unsigned char>& out, const void* data, std::size_t si
     out.resize(at + size);
     std::memcpy(out.data() + at, data, size);
 }
+/// PNG's integers: four bytes, most significant first (spec, 7.1).
+void store_u32(unsigned char* p, std::uint32_t v) {
+    for (int i = 0; i < 4; ++i) p[i] = static_cast<unsigned char>(v >> (24 - 8 * i));
+}
 void put_u32(std::vector<unsigned char>& out, std::uint32_t v) {
-    const unsigned char b[4] = {static_cast<unsigned char>(v >> 24), static_cast<unsigned char>(v >> 16),
-                                static_cast<unsigned char>(v >> 8), static_cast<unsigned char>(v)};
+    unsigned char b[4];
+    store_u32(b, v);
     put_bytes(out, b, 4);
 }
 
@@ -52,7 +56,9 @@ void put_chunk(std::vector<unsigned char>& out, const char (&type)[5], std::stri
 }
 
 std::string u32(std::uint32_t v) {
-    return {char(v >> 24), char((v >> 16) & 0xff), char((v >> 8) & 0xff), char(v & 0xff)};
+    std::string b(4, '\0');
+    store_u32(reinterpret_cast<unsigned char*>(b.data()), v);
+    return b;
 }
 
 } // namespace
@@ -110,9 +116,7 @@ std::vector<unsigned char> encode_png_rows(std::vector<unsigned char> rows, int 
     if (size == 0) throw Error("cannot encode PNG (compression failed)");
     rows = {};
     out.resize(at + 8 + size);
-    const unsigned char length[4] = {static_cast<unsigned char>(size >> 24), static_cast<unsigned char>(size >> 16),
-                                     static_cast<unsigned char>(size >> 8), static_cast<unsigned char>(size)};
-    std::memcpy(out.data() + at, length, 4);
+    store_u32(out.data() + at, std::uint32_t(size));
     put_u32(out, std::uint32_t(libdeflate_crc32(0, out.data() + at + 4, size + 4)));
     put_chunk(out, "IEND", std::string_view());
     return out;
