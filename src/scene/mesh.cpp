@@ -1,6 +1,7 @@
 #include "glance/scene.h"
 
 #include "glance/error.h"
+#include "glance/file_access.h"
 #include "io/memory.h"
 
 #include <glm/glm.hpp>
@@ -9,6 +10,7 @@
 #include <bit>
 #include <cmath>
 #include <filesystem>
+#include <optional>
 
 namespace glance {
 
@@ -54,7 +56,7 @@ std::uint64_t hash_of(const PositionKey& k) {
 
 /// For each vertex, the first vertex at the same position (bit for bit, −0 = +0): an open-
 /// addressing table of vertex numbers, at most half full, in one allocation (a node-based map
-/// cost the dragon a third of its load time in allocations and page faults).
+/// was a fifth of the dragon's load profile, in allocations and page faults).
 std::vector<std::uint32_t> weld_by_position(const std::vector<glm::vec3>& positions) {
     const std::size_t nv = positions.size();
     std::vector<std::uint32_t> weld(nv);
@@ -175,7 +177,12 @@ Scene load_scene(const std::string& spec, const ReadLimits& limits) {
         if (ext == ".obj") scene = load_obj(spec, limits);
         else if (ext == ".gltf" || ext == ".glb") scene = load_gltf(spec, limits);
         else {
-            (void)read_user_file(spec, limits); // a missing file or a directory says so first
+            // A missing path or a folder says so before its type is judged, without reading it.
+            const FileSystem& fs = posix_file_system();
+            const std::optional<std::string> real = fs.real_path(spec);
+            if (!real) throw Error(spec + ": cannot open (missing, or a link that leads nowhere)");
+            if (const FileKind kind = fs.kind(*real); kind != FileKind::Regular && kind != FileKind::Fifo)
+                throw Error(spec + ": is " + std::string(describe(kind)) + ", not a file");
             throw Error(spec + ": unknown model type '" + ext +
                         "' (valid: .obj, .gltf, .glb, or a built-in: sphere, torus, teapot)");
         }
