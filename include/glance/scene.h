@@ -4,24 +4,76 @@
 
 #include "glance/export.h"
 
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
 
 #include "glance/file_access.h"
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
 namespace glance {
 
-/// An indexed triangle mesh with one unit normal per vertex.
+struct GLANCE_API Camera {
+    glm::vec3 position{0.0f, 0.0f, 5.0f};
+    glm::vec3 look_at{0.0f};
+    glm::vec3 up{0.0f, 1.0f, 0.0f};
+    float fov_deg = 40.0f; ///< vertical
+
+    /// Throws glance::Error if the camera is degenerate (non-finite, position = look-at,
+    /// up parallel to the view direction, fov outside [0.01, 179] degrees); render() also
+    /// refuses positions farther than 1e5 scene radii from the scene.
+    void validate() const;
+};
+
+/// An indexed triangle mesh with one unit normal per vertex, and what the file gave its
+/// surface: a material and, per vertex, texture coordinates and colours.
 struct Mesh {
     std::string name;
     std::vector<glm::vec3> positions;
     std::vector<glm::vec3> normals; ///< same size as positions
     std::vector<std::uint32_t> indices; ///< three per triangle
+    std::vector<glm::vec2> uvs;     ///< empty, or one per position (glTF TEXCOORD_0, OBJ vt; v down as in glTF)
+    std::vector<glm::vec4> colours; ///< empty, or one per position: linear RGBA (glTF COLOR_0)
+    int material = -1;              ///< index into Scene::materials; −1: the render's own look
     std::size_t triangle_count() const { return indices.size() / 3; }
+};
+
+/// A texture that a material names, decoded by the hardened image readers (glance/image.h)
+/// under the file policy (glance/file_access.h). Colour textures are decoded from sRGB.
+struct Texture {
+    std::string name; ///< the reference as the file wrote it, or "image N" for an embedded one
+    int width = 0, height = 0;
+    std::vector<glm::vec4> texels; ///< linear RGBA, row 0 the image's top row (glTF's v = 0)
+    enum class Wrap { Repeat, ClampToEdge, MirroredRepeat };
+    Wrap wrap_s = Wrap::Repeat, wrap_t = Wrap::Repeat;
+    bool nearest = false; ///< the sampler's magnification filter is NEAREST; otherwise bilinear
+};
+
+/// A surface's material as the model file states it, in the file's own terms. How each field
+/// becomes the note's two layers is render's business (docs/MATERIALS.md has the table).
+struct SurfaceMaterial {
+    std::string name;
+    glm::vec3 base_colour{0.8f};   ///< OBJ Kd; glTF baseColorFactor's RGB
+    float opacity = 1.0f;          ///< OBJ d; glTF baseColorFactor's alpha (alphaMode BLEND/MASK)
+    int base_colour_texture = -1;  ///< index into Scene::textures (OBJ map_Kd; glTF baseColorTexture)
+    std::optional<glm::vec3> specular; ///< OBJ Ks (glTF: none, made from F0 and roughness)
+    std::optional<float> shininess;    ///< OBJ Ns (glTF: none, made from roughness)
+    float metallic = 0.0f;         ///< glTF metallicFactor (OBJ: 0)
+    float roughness = 1.0f;        ///< glTF roughnessFactor (OBJ: unused)
+    std::optional<float> ior;      ///< OBJ Ni; glTF KHR_materials_ior (else 1.5 for glTF)
+    bool gltf = false;             ///< which file format's mapping applies
+};
+
+/// A camera the file defines (glTF perspective cameras, placed by their node).
+struct SceneCamera {
+    std::string name;             ///< the camera's name, or its node's, or "camera N"
+    Camera camera;                ///< position, look-at along the node's −Z, up its +Y, yfov
+    std::optional<float> aspect;  ///< aspectRatio (width / height) when the file gives one
 };
 
 /// An exact sphere, intersected analytically.
@@ -46,6 +98,9 @@ struct LoadReport {
 struct GLANCE_API Scene {
     std::vector<Mesh> meshes;
     std::vector<Sphere> spheres;
+    std::vector<SurfaceMaterial> materials;
+    std::vector<Texture> textures;
+    std::vector<SceneCamera> cameras;
     LoadReport report;
     Bounds bounds() const;
     std::size_t triangle_count() const;
@@ -85,18 +140,6 @@ GLANCE_API Mesh make_teapot();
 GLANCE_API void compute_smooth_normals(Mesh& mesh, LoadReport& report);
 /// Removes triangles with non-finite or coincident corners or zero area; returns how many.
 GLANCE_API long long remove_degenerate_triangles(Mesh& mesh);
-
-struct GLANCE_API Camera {
-    glm::vec3 position{0.0f, 0.0f, 5.0f};
-    glm::vec3 look_at{0.0f};
-    glm::vec3 up{0.0f, 1.0f, 0.0f};
-    float fov_deg = 40.0f; ///< vertical
-
-    /// Throws glance::Error if the camera is degenerate (non-finite, position = look-at,
-    /// up parallel to the view direction, fov outside [0.01, 179] degrees); render() also
-    /// refuses positions farther than 1e5 scene radii from the scene.
-    void validate() const;
-};
 
 /// The tracer's coordinate range: Embree asserts (SIGABRT) on a ray origin or direction with a
 /// component beyond 1.844e18 (its FLT_LARGE); glance keeps every origin within this.
