@@ -45,7 +45,7 @@ struct Mesh {
 
 /// A texture that a material names, decoded by the hardened image readers (glance/image.h)
 /// under the file policy (glance/file_access.h). Colour textures are decoded from sRGB.
-struct Texture {
+struct SurfaceTexture {
     std::string name; ///< the reference as the file wrote it, or "image N" for an embedded one
     int width = 0, height = 0;
     std::vector<glm::vec4> texels; ///< linear RGBA, row 0 the image's top row (glTF's v = 0)
@@ -99,7 +99,7 @@ struct GLANCE_API Scene {
     std::vector<Mesh> meshes;
     std::vector<Sphere> spheres;
     std::vector<SurfaceMaterial> materials;
-    std::vector<Texture> textures;
+    std::vector<SurfaceTexture> textures;
     std::vector<SceneCamera> cameras;
     LoadReport report;
     Bounds bounds() const;
