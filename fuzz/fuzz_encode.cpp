@@ -1,6 +1,8 @@
 // libFuzzer harness: every image writer glance has (PNG, OpenEXR, Radiance .hdr, PFM) through
 // glance::encode_image, and glance's own decoder on what they wrote.
 //
+// Then the multi-layer EXR writer (encode_exr_layers) on the same pixels as layers (below).
+//
 // Input: byte 0 picks the width (1..64), byte 1 the height (1..64), byte 2 the channels (bit 0:
 // 3 or 4) and the tone map (bits 1..2 mod 3: none, reinhard, aces); bytes 3..6 are the exposure,
 // a raw float (NaN, ±inf, denormals and huge values all occur: encode_image documents no range
@@ -23,6 +25,7 @@
 #include <cstring>
 #include <exception>
 #include <limits>
+#include <string>
 #include <vector>
 
 namespace {
@@ -99,5 +102,48 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                     if (!same_float(got, want)) fail("a linear value is not input x 2^exposure", x, y, c, got, want);
                 }
     }
+
+    // The multi-layer EXR (--aov): the same pixels as one to three layers of 1..4 channels (bits
+    // 3..7 of byte 2), and once a name the writer must refuse. Traps: a refusal of a valid set,
+    // an accepted invalid one, a beauty that does not decode as the single-layer EXR's, or a
+    // channel list that is not R, G, B (A) and every "layer.letter".
+    if (!std::isfinite(options.exposure)) return 0;
+    const int n_layers = (data[2] >> 3) % 3 + 1;
+    const bool bad_name = ((data[2] >> 5) & 7) == 7;
+    std::vector<glance::Image> layer_images;
+    std::vector<glance::ImageLayer> layers;
+    const char* letters[4] = {"Z", "UV", "XYZ", "RGBA"};
+    for (int k = 0; k < n_layers; ++k) {
+        const int c = (data[2] >> (3 + k)) % 4 + 1;
+        glance::Image& l = layer_images.emplace_back(width, height, c);
+        for (std::size_t i = 0; i < l.pixels.size(); ++i) l.pixels[i] = image.pixels[i % image.pixels.size()];
+    }
+    for (int k = 0; k < n_layers; ++k)
+        layers.push_back({(bad_name && k == n_layers - 1) ? "bad.name" : "layer" + std::to_string(k), letters[layer_images[k].channels - 1],
+                          &layer_images[k], k == 0});
+    std::vector<unsigned char> bytes;
+    try {
+        bytes = glance::encode_exr_layers(image, layers, options);
+    } catch (const glance::Error&) {
+        if (!bad_name) fail("encode_exr_layers refused valid layers");
+        return 0;
+    }
+    if (bad_name) fail("encode_exr_layers accepted a layer name with a '.'");
+    const glance::Image back = glance::decode_image(bytes, "fuzz-layers");
+    const float scale = std::exp2(options.exposure);
+    for (int y = 0; y < height; ++y)
+        for (int x = 0; x < width; ++x)
+            for (int c = 0; c < 3; ++c) {
+                const float linear = image.at(x, y)[c] * scale;
+                const float want = documented_linear(channels == 4 ? linear * image.at(x, y)[3] : linear);
+                if (!same_float(back.at(x, y)[c], want)) fail("a layered EXR's beauty is not input x 2^exposure", x, y, c);
+            }
+    std::vector<std::string> names = glance::exr_channel_names(bytes, "fuzz-layers"), want = {"R", "G", "B"};
+    if (channels == 4) want.push_back("A");
+    for (const glance::ImageLayer& l : layers)
+        for (const char ch : l.channels) want.push_back(l.name + "." + ch);
+    std::sort(names.begin(), names.end());
+    std::sort(want.begin(), want.end());
+    if (names != want) fail("the layered EXR's channels are not the beauty's and the layers'");
     return 0;
 }

@@ -13,6 +13,7 @@
 //      16 × 8 map of sky colour r,g,b with one texel (X, Y) of R,G,B, read with strtof so NaN,
 //      ±inf and huge values reach glance::Environment as a map file's texels would
 //   19 the AOV: "fresnel", "diff" (Schlick error), anything else shaded.
+//   20 --polarizer   21 --aov (the layers, rendered by render_layers beside the beauty)
 // The values go through the CLI's own glance::cli::parse_render_args (every parser and the
 // settings' validate()), then the size is clamped to 16 × 16 and spp to 4 so a run is fast,
 // glance::cli::place_camera frames the scene, and the image is rendered (one thread) and encoded
@@ -162,6 +163,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const std::string scene_spec = get(17).value_or("sphere");
     const std::string env_spec = get(18).value_or("default");
     const std::string aov = get(19).value_or("shaded");
+    a.polarizer = get(20);
+    a.aov = get(21);
 
     try {
         glance::cli::RenderJob job = glance::cli::parse_render_args(a);
@@ -178,7 +181,18 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         glance::cli::place_camera(valid, job, scene);
         const glance::SceneAccel accel(scene, rs.runtime.threads);
         const glance::RenderSettings& s = valid.get();
-        const glance::Image img = glance::render(accel, env, valid);
+        const glance::RenderedLayers rendered = glance::render_layers(accel, env, valid);
+        const glance::Image& img = rendered.beauty;
+        if (rendered.layers.size() != s.film.layers.size()) fail("render_layers gave another number of layers");
+        for (std::size_t k = 0; k < rendered.layers.size(); ++k) {
+            const glance::Image& l = rendered.layers[k];
+            const glance::LayerInfo& info = glance::layer_info(s.film.layers[k]);
+            if (l.width != img.width || l.height != img.height || l.channels != int(info.channels.size()))
+                fail("a layer has another size or channel count than its LayerInfo");
+            for (const float v : l.pixels) // depth is +inf where nothing was hit, and only there
+                if (std::isnan(v) || (std::isinf(v) && !(s.film.layers[k] == glance::Layer::Depth && v > 0)))
+                    fail("a layer value is NaN or infinite");
+        }
 
         const bool transparent = s.film.background.kind == glance::Background::Kind::Transparent;
         if (img.width != s.film.width || img.height != s.film.height || img.channels != (transparent ? 4 : 3) ||

@@ -301,3 +301,12 @@ vec3 reflectance(FresnelParams p, float c) {
     for (int i = 0; i < 3; ++i) f[i] = reflectance(p.model, p.param[i], channel(p.surface, i), c);
     return f;
 }
+
+/// R_s and R_p per channel for c = N V (fresnel_model.h's reflectance_sp of FresnelParams).
+void reflectance_sp(FresnelParams p, float c, out vec3 rs, out vec3 rp) {
+    for (int i = 0; i < 3; ++i) {
+        Polarized ch = reflectance_sp(p.model, p.param[i], channel(p.surface, i), c);
+        rs[i] = ch.s;
+        rp[i] = ch.p;
+    }
+}

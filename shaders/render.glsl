@@ -28,6 +28,11 @@ uniform mat4 u_view_projection;    ///< world -> clip, jittered by u_jitter (dep
 #ifndef GLANCE_SHADOWS
 #define GLANCE_SHADOWS 0
 #endif
+// GLANCE_POLARIZER: 1 shades through the polarizing filter at u_polarizer (cos, sin of its angle).
+#ifndef GLANCE_POLARIZER
+#define GLANCE_POLARIZER 0
+#endif
+uniform vec2 u_polarizer;
 
 // The shadow map: an orthographic depth map toward the light (docs/GL.md).
 uniform sampler2D u_shadow_map;    ///< depth in [0, 1], texelFetch only
@@ -112,5 +117,8 @@ vec4 surface_colour(vec3 normal, vec3 dir, vec3 p) {
     if (GLANCE_AOV == 1) return vec4(reflectance(specialised(u_shading.fresnel), c), 1.0);
     if (GLANCE_AOV == 2) return vec4(abs(reflectance(u_schlick, c) - reflectance(u_exact, c)), 1.0);
     vec3 env_at_r = env_radiance(u_env, u_shading.map_cos, u_shading.map_sin, mirror_direction(n, v));
+    if (GLANCE_POLARIZER == 1)
+        return vec4(shade_polarized(u_shading, n, v, env_at_r, light_visibility(p, n),
+                                    polarizer_axis(u_camera_u, u_camera_v, v, u_polarizer.x, u_polarizer.y)), 1.0);
     return vec4(shade(u_shading, n, v, env_at_r, light_visibility(p, n)), 1.0);
 }

@@ -16,5 +16,6 @@ void main() {
     vec3 colour = vec3(0.0);
     if (GLANCE_BACKGROUND == 0) colour = env_radiance(u_env, u_shading.map_cos, u_shading.map_sin, camera_ray());
     else if (GLANCE_BACKGROUND == 1) colour = u_background_colour;
+    if (GLANCE_POLARIZER == 1) colour *= 0.5; // unpolarized light through the filter
     frag_colour = vec4(colour, 0.0);
 }

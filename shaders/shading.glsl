@@ -55,3 +55,28 @@ vec3 shade(ShadingInputs inputs, vec3 n, vec3 v, vec3 env_radiance_at_r, float l
     vec3 f = reflectance(specialised(inputs.fresnel), view_cosine(n, v));
     return (vec3(1.0) - f) * blinn_phong(inputs, n, v, light_visibility) + f * env_radiance_at_r;
 }
+
+/// The transmission axis, for one camera ray, of an ideal linear polarizer in front of the lens
+/// turned by an angle theta (cos_t, sin_t) from the image's horizontal axis, counter-clockwise as
+/// the viewer sees the image (shading.h's polarizer_axis): cos theta r' + sin theta u', r' the
+/// camera's right projected onto the plane perpendicular to v, u' perpendicular to r' on up's side.
+vec3 polarizer_axis(vec3 right, vec3 up, vec3 v, float cos_t, float sin_t) {
+    vec3 r = normalize(right - dot(right, v) * v);
+    vec3 u = cross(v, r);
+    if (dot(u, up) < 0.0) u = -u;
+    return cos_t * r + sin_t * u;
+}
+
+/// shade() seen through the polarizer whose axis polarizer_axis() gave for this ray (shading.h's
+/// shade_polarized): the Blinn-Phong layer passes at 1/2, the mirror layer as
+/// 1/2 (R_s cos^2 alpha + R_p sin^2 alpha) Env(r), cos alpha = axis . normalize(n x v).
+vec3 shade_polarized(ShadingInputs inputs, vec3 n, vec3 v, vec3 env_radiance_at_r, float light_visibility, vec3 axis) {
+    vec3 rs, rp;
+    reflectance_sp(specialised(inputs.fresnel), view_cosine(n, v), rs, rp);
+    vec3 s = cross(n, v);
+    float len = length(s);
+    float cos_a = len > 0.0 ? dot(axis, s) / len : 1.0;
+    float cos2 = cos_a * cos_a, sin2 = 1.0 - cos2;
+    vec3 f = 0.5 * (rs + rp);
+    return 0.5 * (vec3(1.0) - f) * blinn_phong(inputs, n, v, light_visibility) + 0.5 * (rs * cos2 + rp * sin2) * env_radiance_at_r;
+}

@@ -16,6 +16,7 @@ packages=(
   help2man man-db bash-completion       # the man page glance(1) and its test; the bash completion's test
   python3-dev python3-pybind11 python3-numpy python3-pytest  # the Python module (python/) and its tests
   jupyter-nbconvert python3-ipykernel python3-matplotlib     # examples/fresnel.ipynb, run by ctest
+  openimageio-tools                 # tests/cli/test_aov.cpp: OIIO reads the --aov layers
 )
 sudo=""
 if [ "$(id -u)" -ne 0 ]; then sudo="sudo"; fi

@@ -170,4 +170,18 @@ inline glm::vec3 reflectance(const FresnelParams& p, float c) {
     return f;
 }
 
+/// Whether the model splits F into s and p parts (exact, conductor): what a polarizing filter needs.
+constexpr bool has_sp_split(FresnelModel model) { return model == FresnelModel::Exact || model == FresnelModel::Conductor; }
+
+/// R_s and R_p per channel for c = N·V (models with has_sp_split; the others give {F, F}).
+inline fresnel::Polarized<glm::vec3> reflectance_sp(const FresnelParams& p, float c) {
+    fresnel::Polarized<glm::vec3> r;
+    for (int i = 0; i < 3; ++i) {
+        const fresnel::Polarized<float> ch = reflectance_sp(p.model, p.param[i], channel(p.surface, i), c);
+        r.s[i] = ch.s;
+        r.p[i] = ch.p;
+    }
+    return r;
+}
+
 } // namespace glance

@@ -87,6 +87,25 @@ GLANCE_API void write_image(const std::string& path, const Image& image, const W
 GLANCE_API std::vector<unsigned char> encode_image(ImageFormat format, const Image& image, const WriteOptions& options = {});
 GLANCE_API void write_file(const std::string& path, const std::vector<unsigned char>& bytes);
 
+/// A named layer written beside the beauty in one EXR file: channels "<name>.<c>" for each
+/// letter c of channels (OpenEXR's multi-layer naming, which Blender, OIIO and Nuke read).
+struct ImageLayer {
+    std::string name;
+    std::string channels;          ///< one letter per channel of image: "RGB", "XYZ", "Z", ...
+    const Image* image = nullptr;  ///< the beauty's size
+    bool radiance = false;         ///< scaled by 2^exposure as the beauty is (light layers)
+};
+
+/// The beauty in R, G, B (A) and the layers, as 32-bit float channels of one EXR; throws
+/// glance::Error for a layer of another size, a channel count that does not match its letters,
+/// or a name that is empty, holds a '.' or a control character, or is used twice.
+GLANCE_API std::vector<unsigned char> encode_exr_layers(const Image& beauty, std::span<const ImageLayer> layers,
+                                                        const WriteOptions& options = {});
+
+/// The channel names of an EXR file (every part), as its header lists them; throws
+/// glance::Error naming the file if it is not a readable EXR.
+GLANCE_API std::vector<std::string> exr_channel_names(const std::vector<unsigned char>& bytes, const std::string& name);
+
 /// Writes a text file atomically by the same policy. Throws glance::Error on failure.
 GLANCE_API void write_text_atomic(const std::string& path, std::string_view text);
 

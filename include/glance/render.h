@@ -21,6 +21,8 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <span>
+#include <vector>
 #include <string_view>
 
 namespace glance {
@@ -61,12 +63,47 @@ enum class Aov {
     SchlickError, ///< |Schlick − exact| for the material, 0 where rays miss
 };
 
+/// A named per-pixel layer rendered beside the beauty (an AOV), for an EXR file's
+/// "<name>.<channel>" channels (the OpenEXR / Blender multi-layer naming; docs/AOV.md).
+enum class Layer {
+    Fresnel,         ///< F per channel (.R .G .B)
+    FresnelS,        ///< R_s per channel
+    FresnelP,        ///< R_p per channel
+    Mirror,          ///< the mirror layer alone, F ⊙ Env(r) (through the polarizer when there is one)
+    BlinnPhong,      ///< the Blinn-Phong layer alone, (1 − F) ⊙ BlinnPhong
+    Normal,          ///< world-space shading normal toward the viewer (.X .Y .Z)
+    Position,        ///< world-space hit point (.X .Y .Z)
+    Depth,           ///< distance from the camera along the ray (.Z)
+    LightVisibility, ///< of the environment's light, 1 lit, 0 shadowed (.Y)
+    Uv,              ///< texture coordinates (.U .V)
+    MaterialId,      ///< Mesh::material + 1 (0: the render's own look), −1 where nothing was hit (.X)
+    Alpha,           ///< coverage (.A)
+};
+
+/// How a layer is named and filtered.
+struct LayerInfo {
+    Layer layer;
+    std::string_view name;     ///< as in --aov and the EXR layer name
+    std::string_view channels; ///< one letter per channel: "RGB", "XYZ", "Z", "Y", "UV", "X", "A"
+    std::string_view meaning;  ///< for help texts
+};
+/// Every layer, in the order of the enum.
+GLANCE_API std::span<const LayerInfo> layer_table();
+/// A layer by its name; throws glance::Error (field "aov") listing the names for any other.
+GLANCE_API Layer parse_layer(std::string_view name);
+GLANCE_API const LayerInfo& layer_info(Layer layer);
+
 /// The image: its size, samples per pixel and what rays that miss see.
 struct Film {
     int width = 800, height = 800;
     int spp = 4; ///< stratified samples per pixel; 1 = the pixel centre
     Background background;
     ImageLimits limits; ///< the output size must fit these too
+    /// Layers rendered beside the beauty (render_layers). Each pixel's value: the light layers
+    /// (mirror, blinn_phong) the mean over all its samples, 0 for a miss, so that they add up to
+    /// the beauty's surface share; depth and material_id those of its nearest hit; alpha the
+    /// coverage; the others the mean over the samples that hit (0 where none did).
+    std::vector<Layer> layers;
 };
 
 /// What the surface looks like.
@@ -75,6 +112,11 @@ struct Look {
     FresnelChoice fresnel; ///< the blend factor's model (glance/fresnel_model.h); default schlick
     bool shadows = false;  ///< cast a shadow ray toward the light
     Aov aov = Aov::Shaded;
+    /// An ideal linear polarizer in front of the lens, its axis at this many degrees from the
+    /// image's horizontal axis, counter-clockwise as the viewer sees the image (glance/shading.h
+    /// polarizer_axis, docs/FRESNEL.md). Needs a Fresnel model with an s/p split (exact, or a
+    /// conductor); unpolarized light passes at ½.
+    std::optional<float> polarizer_deg;
 };
 
 /// How the render runs; changes no pixel.
@@ -140,5 +182,13 @@ class GLANCE_API SceneAccel {
 GLANCE_API Image render(const SceneAccel& accel, const Environment& env, const ValidSettings& settings);
 GLANCE_API Image render(const SceneAccel& accel, const Environment& env, const RenderSettings& settings);
 GLANCE_API Image render(const Scene& scene, const Environment& env, const RenderSettings& settings);
+
+/// The beauty and the layers of settings.film.layers, in that order (each Image has as many
+/// channels as its layer's LayerInfo::channels).
+struct RenderedLayers {
+    Image beauty;
+    std::vector<Image> layers;
+};
+GLANCE_API RenderedLayers render_layers(const SceneAccel& accel, const Environment& env, const ValidSettings& settings);
 
 } // namespace glance

@@ -11,6 +11,10 @@
 // with h = normalize(l + v), I_L = E_light · visibility / π (the light's irradiance as the
 // radiance a white Lambertian surface facing it reflects), E_ambient the irradiance of the map
 // without the light's region from nine spherical harmonics, and F = reflectance(fresnel, c).
+//
+// Seen through an ideal linear polarizer (shade_polarized, docs/FRESNEL.md "The polarizing
+// filter"), the unpolarized Blinn-Phong layer passes at ½ and the mirror layer, polarized by the
+// reflection, as ½ (R_s cos²α + R_p sin²α) ⊙ Env(r), α the angle between the filter's axis and s.
 #pragma once
 
 #include "glance/angles.h"
@@ -62,11 +66,62 @@ inline glm::vec3 blinn_phong(const ShadingInputs& in, glm::vec3 n, glm::vec3 v, 
     return colour;
 }
 
-/// The colour at a surface point: n unit normal toward the viewer, v unit vector toward the
+/// The note's two layers at a surface point, each with its weight: shade() is their sum.
+struct ShadedLayers {
+    glm::vec3 blinn_phong; ///< (1 − F) ⊙ BlinnPhong
+    glm::vec3 mirror;      ///< F ⊙ Env(r)
+};
+
+/// The layers at a surface point: n unit normal toward the viewer, v unit vector toward the
 /// viewer, env_radiance_at_r = Env(mirror_direction(n, v)), light_visibility in [0, 1].
-inline glm::vec3 shade(const ShadingInputs& in, glm::vec3 n, glm::vec3 v, glm::vec3 env_radiance_at_r, float light_visibility) {
+inline ShadedLayers shade_layers(const ShadingInputs& in, glm::vec3 n, glm::vec3 v, glm::vec3 env_radiance_at_r,
+                                 float light_visibility) {
     const glm::vec3 f = reflectance(in.fresnel, view_cosine(n, v));
-    return (glm::vec3(1.0f) - f) * blinn_phong(in, n, v, light_visibility) + f * env_radiance_at_r;
+    return {(glm::vec3(1.0f) - f) * blinn_phong(in, n, v, light_visibility), f * env_radiance_at_r};
+}
+
+/// The colour at a surface point (arguments as shade_layers).
+inline glm::vec3 shade(const ShadingInputs& in, glm::vec3 n, glm::vec3 v, glm::vec3 env_radiance_at_r, float light_visibility) {
+    const ShadedLayers l = shade_layers(in, n, v, env_radiance_at_r, light_visibility);
+    return l.blinn_phong + l.mirror;
+}
+
+/// The transmission axis, for one camera ray, of an ideal linear polarizer in front of the lens
+/// turned by an angle θ (cos_t, sin_t) from the image's horizontal axis, counter-clockwise as the
+/// viewer sees the image. right, up: the camera's basis; v: unit, toward the viewer. With r' the
+/// camera's right projected onto the plane perpendicular to v and u' the unit vector of that
+/// plane perpendicular to r' on up's side, the axis is cos θ r' + sin θ u' (so θ and θ + 90° are
+/// complementary filters).
+inline glm::vec3 polarizer_axis(glm::vec3 right, glm::vec3 up, glm::vec3 v, float cos_t, float sin_t) {
+    const glm::vec3 r = glm::normalize(right - glm::dot(right, v) * v);
+    glm::vec3 u = glm::cross(v, r);
+    if (glm::dot(u, up) < 0.0f) u = -u;
+    return cos_t * r + sin_t * u;
+}
+
+/// shade_layers() seen through the polarizer whose axis polarizer_axis() gave for this ray. The
+/// reflected light's E field is split along s = normalize(n × v), perpendicular to the plane of
+/// incidence, and p (Fresnel's R_s, R_p: in.fresnel must be a model with an s/p split); the
+/// filter passes the s part by cos²α and the p part by sin²α, cos α = axis·s (Malus's law, Born &
+/// Wolf, Principles of Optics, §1.5.2, for each of the two incoherent parts), and any
+/// unpolarized light by ½. At normal incidence R_s = R_p and α does not matter.
+inline ShadedLayers shade_layers_polarized(const ShadingInputs& in, glm::vec3 n, glm::vec3 v, glm::vec3 env_radiance_at_r,
+                                           float light_visibility, glm::vec3 axis) {
+    const fresnel::Polarized<glm::vec3> r = reflectance_sp(in.fresnel, view_cosine(n, v));
+    const glm::vec3 s = glm::cross(n, v);
+    const float len = glm::length(s);
+    const float cos_a = len > 0.0f ? glm::dot(axis, s) / len : 1.0f;
+    const float cos2 = cos_a * cos_a, sin2 = 1.0f - cos2;
+    const glm::vec3 f = 0.5f * (r.s + r.p);
+    return {0.5f * (glm::vec3(1.0f) - f) * blinn_phong(in, n, v, light_visibility),
+            0.5f * (r.s * cos2 + r.p * sin2) * env_radiance_at_r};
+}
+
+/// The colour seen through the polarizer (arguments as shade_layers_polarized).
+inline glm::vec3 shade_polarized(const ShadingInputs& in, glm::vec3 n, glm::vec3 v, glm::vec3 env_radiance_at_r,
+                                 float light_visibility, glm::vec3 axis) {
+    const ShadedLayers l = shade_layers_polarized(in, n, v, env_radiance_at_r, light_visibility, axis);
+    return l.blinn_phong + l.mirror;
 }
 
 } // namespace glance

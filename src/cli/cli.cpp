@@ -96,7 +96,7 @@ void name_value_forms(CLI::App& app) {
         {"", "steps", "N"},             {"", "format", "table|csv|json"},  {"", "models", "MODEL,..."},
         {"", "file", "FILE"},            {"", "frames", "N"},
         {"", "screenshot", "FILE"},     {"", "spin", "DEG"},               {"", "drop", "FILE"},
-        {"", "keys", "KEYS"},
+        {"", "keys", "KEYS"},            {"", "polarizer", "DEG"},          {"", "aov", "LAYER,..."},
     };
     for (CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; }))
         for (CLI::Option* o : sub->get_options()) {
@@ -136,12 +136,14 @@ int run(int argc, char** argv) {
     compare_args.output = "compare.png";
     compare_args.size = "400x400";
     std::string panels;
+    bool panels_only = false;
     CLI::App* compare_cmd = app.add_subcommand("compare", "The note's four panels (constant 0.1, constant 0.5, "
                                                           "Schlick with an 8-bit map, Schlick with the HDR map) on one sheet");
     add_render_options(*compare_cmd, compare_args, OptionSet::Compare);
     compare_cmd->add_option("--panels", panels,
                             "Extra panels, comma-separated: fresnel-aov (F as an image), diff (|Schlick - exact| x 10), "
-                            "or a Fresnel model:\n" + model_help());
+                            "polarizer:DEG (exact Fresnel through a polarizing filter at DEG), or a Fresnel model:\n" + model_help());
+    compare_cmd->add_flag("--panels-only", panels_only, "Only the --panels, without the note's four");
 
     RenderArgs view_args;
     ViewArgs va;
@@ -249,7 +251,7 @@ int run(int argc, char** argv) {
     try {
         switch (command) {
         case Command::Info: return do_info(info_path, info_json);
-        case Command::Compare: return do_compare(compare_args, panels);
+        case Command::Compare: return do_compare(compare_args, panels, panels_only);
         case Command::View: return do_view(view_args, va);
         case Command::Fresnel: return do_fresnel(fa);
         case Command::Plot: return do_plot(pa);

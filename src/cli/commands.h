@@ -57,6 +57,8 @@ struct RenderArgs {
     bool trace_only = false; ///< trace the rays only (the floor), write nothing
     std::string command_line; ///< stored in the image (WriteOptions::comment)
     std::string backend = "cpu"; ///< render only: cpu (Embree) or gl (OpenGL, glance/gl.h)
+    std::optional<std::string> polarizer; ///< DEG: the polarizing filter (Look::polarizer_deg)
+    std::optional<std::string> aov;       ///< render only: layers beside the beauty, comma-separated
 };
 
 
@@ -77,6 +79,8 @@ enum class OptionSet { Render, Compare, View };
 /// Adds the options shared by render, compare and view.
 void add_render_options(CLI::App& cmd, RenderArgs& args, OptionSet set);
 RenderJob parse_render_args(const RenderArgs& args);
+/// The names --aov accepts, comma-separated, for help texts and messages.
+std::string layer_names();
 /// The checks an output image passes before any file is read: its format from its name, no PFM
 /// for a transparent background, the writing policy (check_writable), and not one of the inputs.
 ImageFormat check_output_image(const std::string& path, const RenderArgs& args, const RenderJob& job);
@@ -116,7 +120,7 @@ struct ViewArgs {
     std::string keys;
 };
 int do_view(const RenderArgs& args, const ViewArgs& view);
-int do_compare(const RenderArgs& args, const std::string& panels);
+int do_compare(const RenderArgs& args, const std::string& panels, bool panels_only = false);
 int do_info(const std::string& path, bool json);
 
 struct FresnelArgs {

@@ -38,6 +38,8 @@ constexpr std::array kRenderFlags = {
     FieldFlag{"exposure", "--exposure"},
     FieldFlag{"tone map", "--tonemap"},
     FieldFlag{"env rotation", "--env-rotate"},
+    FieldFlag{"polarizer", "--polarizer"},
+    FieldFlag{"aov", "--aov"},
 };
 
 constexpr std::array kFresnelFlags = {

@@ -66,6 +66,10 @@ void add_render_options(CLI::App& cmd, RenderArgs& a, OptionSet set) {
     cmd.add_option("--diffuse", a.diffuse, "Blinn-Phong kd r,g,b, each in [0, 1] (default 0.3,0.05,0.035)");
     cmd.add_option("--specular", a.specular, "Blinn-Phong ks r,g,b, each in [0, 1] (default 0.5,0.5,0.5)");
     cmd.add_option("--shininess", a.shininess, "Blinn-Phong exponent in [0, 1e6] (default 80)");
+    if (set != OptionSet::Compare) // compare's filters are panels: --panels polarizer:DEG
+        cmd.add_option("--polarizer", a.polarizer,
+                   "An ideal linear polarizing filter in front of the lens, its axis DEG from the image's horizontal, "
+                   "counter-clockwise; needs --blend exact (or a conductor)");
     cmd.add_flag("--shadows", a.shadows, set == OptionSet::View ? "Shadows toward the light (a shadow map)" : "Cast a shadow ray toward the light");
     cmd.add_option("--background", a.background, "env | r,g,b (each in [0, 1e6]) | transparent")->capture_default_str();
     cmd.add_option("--exposure", a.exposure, "Exposure in stops, in [-64, 64] (all formats)")->capture_default_str();
@@ -81,6 +85,8 @@ void add_render_options(CLI::App& cmd, RenderArgs& a, OptionSet set) {
     if (image) {
         cmd.add_flag("--timings", a.timings, "Print the wall time of each stage on stderr (JSON)");
         cmd.add_flag("--trace-only", a.trace_only, "Trace the primary and shadow rays only, write nothing (benchmarks)");
+        cmd.add_option("--aov", a.aov, "Layers written beside the beauty as named layers of the .exr output: " + layer_names())
+            ->expected(1);
         cmd.add_option("--backend", a.backend, "cpu (Embree) or gl (OpenGL 3.3, headless through EGL)")
             ->check(CLI::IsMember({"cpu", "gl"}))
             ->capture_default_str();
@@ -119,6 +125,11 @@ RenderJob parse_render_args(const RenderArgs& a) {
         throw Error(fmt::format("--exposure: {:g} is outside [{:g}, {:g}] stops", job.output.exposure, kMinExposure, kMaxExposure));
     if (a.tonemap) job.output.tone_map = parse_tone_map(*a.tonemap);
     job.output.comment = a.command_line;
+    if (a.polarizer) s.look.polarizer_deg = parse_number(*a.polarizer, "--polarizer");
+    if (a.aov) {
+        for (const std::string& name : split_list(*a.aov)) s.film.layers.push_back(parse_layer(name));
+        if (s.film.layers.empty()) throw Error("--aov: give at least one layer: " + layer_names());
+    }
     if (a.camera_pos) job.camera_pos = parse_vec3(*a.camera_pos, "--camera-pos");
     if (a.look_at) job.look_at = parse_vec3(*a.look_at, "--look-at");
     return job;
@@ -237,9 +248,17 @@ ImageFormat check_output_image(const std::string& path, const RenderArgs& a, con
     const ImageFormat format = format_from_path(path);
     if (format == ImageFormat::Pfm && job.settings.film.background.kind == Background::Kind::Transparent)
         throw Error(path + ": PFM has no alpha channel; write .exr or .png for --background transparent");
+    if (!job.settings.film.layers.empty() && format != ImageFormat::Exr)
+        throw Error(path + ": --aov writes named layers, which only .exr can hold");
     check_writable(path);
     check_not_an_input(path, {a.model, a.env});
     return format;
+}
+
+std::string layer_names() {
+    std::string out;
+    for (const LayerInfo& l : layer_table()) out += (out.empty() ? "" : ", ") + std::string(l.name);
+    return out;
 }
 
 int do_render(const RenderArgs& a) {
@@ -247,6 +266,7 @@ int do_render(const RenderArgs& a) {
     std::vector<std::pair<const char*, double>> stages;
     const bool gl = a.backend == "gl";
     if (gl && a.trace_only) throw Error("--trace-only: the gl backend traces no rays; use --backend cpu");
+    if (gl && a.aov) throw Error("--aov: the gl backend renders the beauty only; use --backend cpu");
     const RenderJob job = parse_render_args(a);
     ValidSettings settings(job.settings); // every setting but the camera's placement, before any file is read
     const bool to_stdout = a.output == "-";
@@ -267,11 +287,19 @@ int do_render(const RenderArgs& a) {
     place_camera(settings, job, scene);
     Progress progress(!a.quiet);
     settings.set_progress([&progress](int done, int total) { progress(done, total); });
-    Image img = gl ? render_gl(scene, env, settings) : render(*in.accel, env, settings);
+    const std::vector<Layer>& layers = job.settings.film.layers;
+    RenderedLayers out = gl ? RenderedLayers{render_gl(scene, env, settings), {}} : render_layers(*in.accel, env, settings);
     in.release(); // before encoding: the peak holds the image and its encoding, not the inputs too
     stages.emplace_back(a.trace_only ? "trace" : "render", clock.lap());
     if (!a.trace_only) {
-        const std::vector<unsigned char> bytes = encode_image(format, img, job.output);
+        std::vector<ImageLayer> named;
+        for (std::size_t i = 0; i < layers.size(); ++i) {
+            const LayerInfo& l = layer_info(layers[i]);
+            named.push_back({std::string(l.name), std::string(l.channels), &out.layers[i],
+                             layers[i] == Layer::Mirror || layers[i] == Layer::BlinnPhong});
+        }
+        const std::vector<unsigned char> bytes =
+            layers.empty() ? encode_image(format, out.beauty, job.output) : encode_exr_layers(out.beauty, named, job.output);
         stages.emplace_back("encode", clock.lap());
         if (to_stdout) write_stdout(bytes);
         else write_file(a.output, bytes);
@@ -296,6 +324,7 @@ struct Panel {
     FresnelChoice fresnel;
     bool ldr = false;
     Aov aov = Aov::Shaded;
+    std::optional<float> polarizer = std::nullopt;
 };
 
 // Viridis (van der Walt & Smith, matplotlib 2015), five stops: a perceptually even false colour.
@@ -309,14 +338,18 @@ glm::vec3 false_colour(float t) {
 
 // The note's four panels (glance/note_panels.h), then the extras: any Fresnel model of the registry, F itself
 // (fresnel-aov) or |Schlick − exact| (diff).
-std::vector<Panel> panels_for(const std::string& extra, const Material& m) {
+std::vector<Panel> panels_for(const std::string& extra, const Material& m, bool extra_only) {
     const FresnelChoice schlick{FresnelModel::Schlick};
     std::vector<Panel> p;
-    for (const NotePanel& n : note_panels(m)) p.push_back({n.label, n.fresnel, n.range == EnvRange::Ldr});
+    if (!extra_only)
+        for (const NotePanel& n : note_panels(m)) p.push_back({n.label, n.fresnel, n.range == EnvRange::Ldr});
     for (const std::string& name : split_model_list(extra)) {
         if (name == "fresnel-aov") p.push_back({"F (Schlick) as an image", schlick, false, Aov::Fresnel});
         else if (name == "diff") p.push_back({"|Schlick - exact| x 10", schlick, false, Aov::SchlickError});
-        else {
+        else if (name.starts_with("polarizer:")) {
+            const float deg = parse_number(name.substr(10), "--panels " + name);
+            p.push_back({fmt::format("polarizer {:g} deg, exact, HDR", deg), {FresnelModel::Exact}, false, Aov::Shaded, deg});
+        } else {
             const FresnelChoice c = parse_fresnel_model(name);
             const std::string param = c.given ? " " + to_string(c).substr(model_info(c.model).name.size() + 1) : "";
             p.push_back({std::string(model_info(c.model).label) + param + ", HDR", c});
@@ -327,15 +360,17 @@ std::vector<Panel> panels_for(const std::string& extra, const Material& m) {
 
 } // namespace
 
-int do_compare(const RenderArgs& a, const std::string& extra) {
+int do_compare(const RenderArgs& a, const std::string& extra, bool panels_only) {
     const RenderJob job = parse_render_args(a);
     if (format_from_path(a.output) != ImageFormat::Png) throw Error(a.output + ": the comparison sheet is written as .png");
-    const std::vector<Panel> panels = panels_for(extra, job.settings.look.material);
+    const std::vector<Panel> panels = panels_for(extra, job.settings.look.material, panels_only);
+    if (panels.empty()) throw Error("--panels-only: give the panels with --panels");
     std::vector<ValidSettings> settings;
     for (const Panel& p : panels) { // each panel's settings checked once, before any file is read
         RenderSettings s = job.settings;
         s.look.fresnel = p.fresnel;
         s.look.aov = p.aov;
+        if (p.polarizer) s.look.polarizer_deg = p.polarizer;
         settings.emplace_back(std::move(s));
     }
     check_writable(a.output);
@@ -418,9 +453,37 @@ bool is_model(const std::string& path) {
     return ext == ".obj" || ext == ".gltf" || ext == ".glb";
 }
 
+// An EXR's channels by layer, in the order the file lists them: "" for the unprefixed (the
+// beauty's R, G, B, A), otherwise the name before the last '.' (OpenEXR's layer naming).
+std::vector<std::pair<std::string, std::vector<std::string>>> exr_layers(const std::string& path) {
+    std::vector<std::pair<std::string, std::vector<std::string>>> layers;
+    for (const std::string& channel : exr_channel_names(read_user_file(path), path)) {
+        const std::size_t dot = channel.rfind('.');
+        const std::string layer = dot == std::string::npos ? "" : channel.substr(0, dot);
+        const std::string name = dot == std::string::npos ? channel : channel.substr(dot + 1);
+        auto it = std::find_if(layers.begin(), layers.end(), [&](const auto& l) { return l.first == layer; });
+        if (it == layers.end()) it = layers.insert(layers.end(), {layer, {}});
+        it->second.push_back(name);
+    }
+    return layers;
+}
+
 int info_command(const std::string& path, bool json) {
     if (!is_model(path)) {
         const Environment env = load_environment(path);
+        // A multi-layer EXR (glance render --aov): its layers too. Read again by name: a FIFO or
+        // standard input, which cannot be, is not taken as EXR by its name.
+        std::vector<std::pair<std::string, std::vector<std::string>>> layers;
+        if (lower_extension(path) == ".exr") layers = exr_layers(path);
+        std::string layers_json, layers_text;
+        for (const auto& [layer, channels] : layers) {
+            std::string list;
+            for (const std::string& c : channels) list += (list.empty() ? "" : ", ") + json_string(c);
+            layers_json += fmt::format("{}{{\"name\": {}, \"channels\": [{}]}}", layers_json.empty() ? "" : ", ", json_string(layer), list);
+            std::string plain;
+            for (const std::string& c : channels) plain += (plain.empty() ? "" : ",") + printable(c);
+            layers_text += fmt::format("\n    {} ({})", layer.empty() ? "(beauty)" : printable(layer), plain);
+        }
         const EnvStats& st = env.stats();
         const EnvLight& l = env.light();
         if (json) {
@@ -428,17 +491,19 @@ int info_command(const std::string& path, bool json) {
                        "  \"max_luminance\": {},\n  \"dynamic_range_stops\": {},\n  \"sky_level\": {},\n"
                        "  \"brightest_direction\": {},\n  \"light\": {{\n    \"direction\": {},\n    \"colour\": {},\n"
                        "    \"irradiance\": {},\n    \"intensity\": {},\n    \"solid_angle_sr\": {}\n  }},\n"
-                       "  \"replaced_texels\": {}\n}}\n",
+                       "  \"replaced_texels\": {}{}\n}}\n",
                        json_string(path), env.image().width, env.image().height, json_number(st.min_luminance, 6),
                        json_number(st.max_luminance, 6), json_number(st.dynamic_range_stops, 4), json_number(st.sky_level, 6),
                        json_vec(l.direction), json_vec(l.direction), json_vec(l.colour()), json_vec(l.irradiance),
-                       json_number(l.intensity(), 6), json_number(l.solid_angle, 6), st.replaced_texels);
+                       json_number(l.intensity(), 6), json_number(l.solid_angle, 6), st.replaced_texels,
+                       layers.empty() ? std::string() : ",\n  \"layers\": [" + layers_json + "]");
         } else {
             fmt::print("{}: environment map {}x{}\n  luminance {:.4g} .. {:.4g} ({:.1f} stops), sky level {:.4g}\n"
                        "  light toward {} (solid angle {:.3g} sr)\n  light irradiance {} (colour {}, intensity {:.4g})\n",
                        printable(path), env.image().width, env.image().height, st.min_luminance, st.max_luminance,
                        st.dynamic_range_stops, st.sky_level, json_vec(l.direction), l.solid_angle,
                        json_vec(l.irradiance), json_vec(l.colour()), l.intensity());
+            if (!layers.empty()) fmt::print("  layers:{}\n", layers_text);
         }
         return 0;
     }

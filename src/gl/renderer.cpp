@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <numbers>
 #include <memory>
 #include <string>
 #include <vector>
@@ -144,6 +145,11 @@ void draw_spheres(const Program& p, const std::vector<Sphere>& spheres, GLuint e
 }
 
 
+// The filter's own choice (render.glsl), shared by the shading and the background programs.
+std::string polarizer_define(const Look& look) {
+    return "\n#define GLANCE_POLARIZER " + std::to_string(look.polarizer_deg && look.aov == Aov::Shaded ? 1 : 0) + "\n";
+}
+
 // The compile-time choices of a pass (docs/GL.md): the blend's model and surface kind
 // (fresnel.glsl's specialised()), the output variable and shadows (render.glsl).
 std::string surface_defines(const ShadingInputs& shading, const Look& look) {
@@ -152,7 +158,7 @@ std::string surface_defines(const ShadingInputs& shading, const Look& look) {
     return "#define GLANCE_FRESNEL_MODEL " + std::to_string(int(f.model)) + "\n#define GLANCE_FRESNEL_CONDUCTOR " +
            std::to_string(f.surface.conductor ? 1 : 0) + "\n#define GLANCE_FRESNEL_F0_GIVEN " +
            std::to_string(f.surface.f0_given ? 1 : 0) + "\n#define GLANCE_AOV " + std::to_string(aov) +
-           "\n#define GLANCE_SHADOWS " + std::to_string(look.shadows ? 1 : 0) + "\n";
+           "\n#define GLANCE_SHADOWS " + std::to_string(look.shadows ? 1 : 0) + polarizer_define(look);
 }
 
 } // namespace
@@ -341,7 +347,7 @@ void GlRenderer::render_pass(const ValidSettings& valid, int k) {
     const std::string defines = surface_defines(shading, s.look);
     const Program& shade = r.variant(r.shades_by_defines, "render_fullscreen.vert", "render_shade.frag", defines);
     const Program& background_program = r.variant(r.backgrounds_by_defines, "render_fullscreen.vert", "render_background.frag",
-                                                  "#define GLANCE_BACKGROUND " + std::to_string(background) + "\n");
+                                                  "#define GLANCE_BACKGROUND " + std::to_string(background) + polarizer_define(s.look));
     const glm::vec2 jitter = sample_offsets(film.spp)[std::size_t(k)];
     const glm::mat4 vp = view_projection(cam, r.bounds, film.width, film.height, jitter);
     const auto set_common = [&](const Program& p) {
@@ -363,6 +369,8 @@ void GlRenderer::render_pass(const ValidSettings& valid, int k) {
         p.set("u_light_matrix", light.matrix);
         p.set("u_shadow_texel", light.texel);
         p.set("u_shadow_depth_scale", light.depth_scale);
+        const double t = double(s.look.polarizer_deg.value_or(0.0f)) * std::numbers::pi / 180.0;
+        p.set("u_polarizer", glm::vec2(float(std::cos(t)), float(std::sin(t))));
     };
 
     // 1. The G-buffer: surfaces nearest first by depth, each writing its normal (and the hit

@@ -222,7 +222,23 @@ float finite_for_exr(float v) {
 
 std::string stored_comment(const std::string& comment) { return printable(comment).substr(0, 4096); }
 
-std::vector<unsigned char> encode_exr(const Image& image, float scale, const std::string& comment) {
+namespace {
+
+// A layer's name and letters as encode_exr_layers promises to check them.
+void check_layer(const Image& beauty, const ImageLayer& l, std::span<const ImageLayer> all, std::size_t index) {
+    const auto fail = [&](const std::string& why) { return Error("cannot encode EXR: layer '" + printable(l.name) + "' " + why); };
+    if (l.name.empty() || l.name.find('.') != std::string::npos || printable(l.name) != l.name)
+        throw fail("must have a name without '.' or control characters");
+    for (std::size_t j = 0; j < index; ++j)
+        if (all[j].name == l.name) throw fail("is given twice");
+    if (!l.image || l.image->width != beauty.width || l.image->height != beauty.height) throw fail("is not the beauty's size");
+    if (l.channels.empty() || int(l.channels.size()) != l.image->channels) throw fail("has channel letters that do not match its image");
+}
+
+} // namespace
+
+std::vector<unsigned char> encode_exr(const Image& image, float scale, const std::string& comment,
+                                      std::span<const ImageLayer> layers) {
     std::vector<float> data(image.pixels.size());
     const int n = image.channels;
     for (std::size_t i = 0; i < data.size(); ++i) {
@@ -232,19 +248,33 @@ std::vector<unsigned char> encode_exr(const Image& image, float scale, const std
         const float coverage = n == 4 ? image.pixels[i - i % 4 + 3] : 1.0f;
         data[i] = finite_for_exr(alpha ? image.pixels[i] : image.pixels[i] * scale * coverage);
     }
+    // Each layer's values as written: radiance scaled as the beauty (layers are already
+    // coverage-weighted where that applies: render.h's Film::layers), nothing non-finite.
+    std::vector<std::vector<float>> layer_data;
+    for (std::size_t k = 0; k < layers.size(); ++k) {
+        check_layer(image, layers[k], layers, k);
+        std::vector<float>& d = layer_data.emplace_back(layers[k].image->pixels);
+        const float s = layers[k].radiance ? scale : 1.0f;
+        for (float& v : d) v = finite_for_exr(v * s);
+    }
     std::vector<unsigned char> bytes;
     try {
         Imf::Header header(image.width, image.height);
         Imf::addChromaticities(header, Imf::Chromaticities()); // Rec. ITU-R BT.709 primaries, D65 white
         if (const std::string text = stored_comment(comment); !text.empty()) Imf::addComments(header, text);
         const char* names[4] = {"R", "G", "B", "A"};
-        for (int c = 0; c < image.channels; ++c) header.channels().insert(names[c], Imf::Channel(Imf::FLOAT));
+        Imf::FrameBuffer fb;
+        const auto add = [&](const std::string& name, float* first, int stride_channels) {
+            header.channels().insert(name, Imf::Channel(Imf::FLOAT));
+            const std::size_t xs = sizeof(float) * std::size_t(stride_channels), ys = xs * std::size_t(image.width);
+            fb.insert(name, Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(first), xs, ys));
+        };
+        for (int c = 0; c < image.channels; ++c) add(names[c], data.data() + c, image.channels);
+        for (std::size_t k = 0; k < layers.size(); ++k)
+            for (std::size_t c = 0; c < layers[k].channels.size(); ++c)
+                add(layers[k].name + "." + layers[k].channels[c], layer_data[k].data() + c, layers[k].image->channels);
         MemoryOStream stream(bytes);
         Imf::OutputFile out(stream, header);
-        Imf::FrameBuffer fb;
-        const std::size_t xs = sizeof(float) * image.channels, ys = xs * image.width;
-        for (int c = 0; c < image.channels; ++c)
-            fb.insert(names[c], Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(data.data() + c), xs, ys));
         out.setFrameBuffer(fb);
         out.writePixels(image.height);
     } catch (const std::exception& e) {
@@ -253,4 +283,30 @@ std::vector<unsigned char> encode_exr(const Image& image, float scale, const std
     return bytes;
 }
 
+std::vector<std::string> exr_channel_names(const std::vector<unsigned char>& bytes, const std::string& path) {
+    check_header(bytes, path, ImageLimits{});
+    try {
+        MemoryStream stream(bytes, path);
+        Imf::InputFile file(stream);
+        std::vector<std::string> names;
+        for (auto it = file.header().channels().begin(); it != file.header().channels().end(); ++it) names.emplace_back(it.name());
+        return names;
+    } catch (const std::exception& e) {
+        throw Error(path + ": cannot read EXR: " + first_line(e.what()));
+    }
+}
+
 } // namespace glance::detail
+
+namespace glance {
+
+std::vector<unsigned char> encode_exr_layers(const Image& beauty, std::span<const ImageLayer> layers, const WriteOptions& options) {
+    if (!std::isfinite(options.exposure)) throw Error("exposure", "must be a finite number");
+    return detail::encode_exr(beauty, std::exp2(options.exposure), options.comment, layers);
+}
+
+std::vector<std::string> exr_channel_names(const std::vector<unsigned char>& bytes, const std::string& name) {
+    return detail::exr_channel_names(bytes, name);
+}
+
+} // namespace glance

@@ -3,6 +3,7 @@
 
 #include "glance/image.h"
 
+#include <span>
 #include <string>
 #include <string_view>
 #include <sys/stat.h>
@@ -97,7 +98,10 @@ Image decode_jpeg(const std::string& path, const std::vector<unsigned char>& byt
 Image decode_exr(const std::string& path, const std::vector<unsigned char>& bytes, const ImageLimits& limits);
 /// Rec. 709 primaries and D65 white in the header (glance's linear RGB), colour premultiplied
 /// by alpha as OpenEXR expects (glance's Image keeps it straight), the comment as "comments".
-std::vector<unsigned char> encode_exr(const Image& image, float scale, const std::string& comment = {});
+std::vector<unsigned char> encode_exr(const Image& image, float scale, const std::string& comment = {},
+                                      std::span<const ImageLayer> layers = {});
+/// The channel names an EXR's header lists (glance::exr_channel_names).
+std::vector<std::string> exr_channel_names(const std::vector<unsigned char>& bytes, const std::string& path);
 /// WriteOptions::comment as the writers store it: printable, at most 4096 bytes.
 std::string stored_comment(const std::string& comment);
 

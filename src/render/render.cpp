@@ -17,6 +17,7 @@
 #include <tbb/task_arena.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <mutex>
@@ -72,7 +73,15 @@ void validate_look(const Look& look) {
     if (!(m.shininess >= 0.0f && m.shininess <= 1e6f)) throw Error("shininess", "must be in [0, 1e6]");
     fr::check_eta(m.ior, "ior"); // checked even when f0 or a conductor replaces it, as it always was
     if (m.f0) fr::check_f0(*m.f0, "f0");
-    resolve_fresnel(look.fresnel, interface_of(m)); // the indices' ranges, the model's parameter and surface
+    const FresnelParams blend = resolve_fresnel(look.fresnel, interface_of(m)); // the indices' ranges, the model's parameter and surface
+    if (look.polarizer_deg) {
+        if (!std::isfinite(*look.polarizer_deg) || std::abs(*look.polarizer_deg) > 360.0f)
+            throw Error("polarizer", "must be an angle in degrees in [-360, 360]");
+        if (!has_sp_split(blend.model))
+            throw Error("polarizer", fmt::format("needs a Fresnel form with an s/p split: '{}' has none; use exact (or a "
+                                                 "conductor: --material gold)",
+                                                 model_info(blend.model).name));
+    }
 }
 
 } // namespace
@@ -81,6 +90,11 @@ void validate(const RenderSettings& s) {
     validate_film(s.film);
     s.camera.validate();
     validate_look(s.look);
+    for (std::size_t i = 0; i < s.film.layers.size(); ++i)
+        for (std::size_t j = 0; j < i; ++j)
+            if (s.film.layers[i] == s.film.layers[j])
+                throw Error("aov", fmt::format("'{}' is listed twice", layer_info(s.film.layers[i]).name));
+    if (!s.film.layers.empty() && s.look.aov != Aov::Shaded) throw Error("aov", "layers are rendered beside the shaded image only");
     if (s.runtime.threads < 0 || s.runtime.threads > 1024) throw Error("threads", "must be between 0 (all cores) and 1024");
 }
 
@@ -103,6 +117,39 @@ ShadingInputs resolve_shading(const Look& look, const Environment& env) {
     in.map_cos = std::cos(-env.rotation());
     in.map_sin = std::sin(-env.rotation());
     return in;
+}
+
+namespace {
+
+constexpr std::array<LayerInfo, 12> kLayers = {{
+    {Layer::Fresnel, "fresnel", "RGB", "F per channel"},
+    {Layer::FresnelS, "fresnel_s", "RGB", "R_s per channel"},
+    {Layer::FresnelP, "fresnel_p", "RGB", "R_p per channel"},
+    {Layer::Mirror, "mirror", "RGB", "the mirror layer F*Env(R) alone"},
+    {Layer::BlinnPhong, "blinn_phong", "RGB", "the Blinn-Phong layer (1-F)*BlinnPhong alone"},
+    {Layer::Normal, "normal", "XYZ", "world-space normal toward the viewer"},
+    {Layer::Position, "position", "XYZ", "world-space hit point"},
+    {Layer::Depth, "depth", "Z", "distance from the camera"},
+    {Layer::LightVisibility, "light_visibility", "Y", "the light's visibility (1 lit, 0 shadowed)"},
+    {Layer::Uv, "uv", "UV", "texture coordinates"},
+    {Layer::MaterialId, "material_id", "X", "the file's material index + 1 (0: none), -1 for the background"},
+    {Layer::Alpha, "alpha", "A", "coverage"},
+}};
+
+} // namespace
+
+std::span<const LayerInfo> layer_table() { return kLayers; }
+
+const LayerInfo& layer_info(Layer layer) { return kLayers[std::size_t(layer)]; }
+
+Layer parse_layer(std::string_view name) {
+    std::string names;
+    for (const LayerInfo& l : kLayers) {
+        if (l.name == name) return l.layer;
+        names += names.empty() ? "" : ", ";
+        names += l.name;
+    }
+    throw Error("aov", fmt::format("unknown layer '{}' (one of: {})", printable(name), names));
 }
 
 namespace {
@@ -138,6 +185,13 @@ struct Tile {
     int x0, y0, x1, y1;
 };
 
+// What a sample adds to the layers (Film::layers), kept only when some are asked for.
+struct SampleLayers {
+    glm::vec3 fresnel{0.0f}, fresnel_s{0.0f}, fresnel_p{0.0f}, mirror{0.0f}, blinn_phong{0.0f};
+    glm::vec2 uv{0.0f};
+    float material = -1.0f; ///< Mesh::material + 1, −1 for a miss
+};
+
 // Per-task buffers, one entry per sample of a tile: nothing is allocated per pixel.
 struct TileBuffers {
     std::vector<int> perm;
@@ -148,11 +202,13 @@ struct TileBuffers {
     std::vector<float> visibility;      ///< of the light, per sample: 1 lit, 0 shadowed
     std::vector<glm::vec3> colour;      ///< per sample
     std::vector<float> coverage;        ///< per sample: 1 where the ray hit the model
-    explicit TileBuffers(int spp) {
+    std::vector<SampleLayers> layers;   ///< per sample, when the film has layers
+    TileBuffers(int spp, bool with_layers) {
         const std::size_t n = std::size_t(kTile) * kTile * std::size_t(spp);
         perm.resize(std::size_t(spp));
         primary.resize(n), position.resize(n), normal.resize(n), shadow.resize(n), shadow_of.resize(n);
         visibility.resize(n), colour.resize(n), coverage.resize(n);
+        if (with_layers) layers.resize(n);
     }
 };
 
@@ -193,8 +249,9 @@ std::size_t camera_rays(const CameraFrame& cam, const Tile& t, int spp, TileBuff
 }
 
 // Step 3: hit points and unit normals turned toward the viewer (interpolated for meshes, exact
-// for spheres).
+// for spheres); with layers, also each hit's texture coordinates and material.
 void shading_normals(const Scene& scene, glm::vec3 origin, std::size_t n, TileBuffers& b) {
+    const bool layers = !b.layers.empty();
     for (std::size_t i = 0; i < n; ++i) {
         const RTCRayHit& rh = b.primary[i];
         if (!is_hit(rh)) continue;
@@ -204,9 +261,15 @@ void shading_normals(const Scene& scene, glm::vec3 origin, std::size_t n, TileBu
         if (rh.hit.geomID < scene.meshes.size()) {
             const Mesh& m = scene.meshes[rh.hit.geomID];
             const std::uint32_t* tri = &m.indices[std::size_t(rh.hit.primID) * 3];
-            nrm = (1.0f - rh.hit.u - rh.hit.v) * m.normals[tri[0]] + rh.hit.u * m.normals[tri[1]] + rh.hit.v * m.normals[tri[2]];
+            const float w0 = 1.0f - rh.hit.u - rh.hit.v;
+            nrm = w0 * m.normals[tri[0]] + rh.hit.u * m.normals[tri[1]] + rh.hit.v * m.normals[tri[2]];
+            if (layers) {
+                b.layers[i].uv = m.uvs.empty() ? glm::vec2(0.0f) : w0 * m.uvs[tri[0]] + rh.hit.u * m.uvs[tri[1]] + rh.hit.v * m.uvs[tri[2]];
+                b.layers[i].material = float(m.material + 1);
+            }
         } else {
             nrm = p - scene.spheres[rh.hit.geomID - scene.meshes.size()].center;
+            if (layers) b.layers[i].uv = glm::vec2(0.0f), b.layers[i].material = 0.0f;
         }
         const float len = glm::length(nrm);
         nrm = len > 0.0f ? nrm / len : -dir;
@@ -252,25 +315,63 @@ glm::vec3 aov_value(const AovInputs& a, float c) {
     return glm::abs(reflectance(a.schlick, c) - reflectance(a.exact, c)); // Aov::SchlickError
 }
 
+// The polarizing filter of Look::polarizer_deg, with the camera basis its axis is made from.
+struct Filter {
+    bool on = false;
+    float cos_t = 1.0f, sin_t = 0.0f;
+    glm::vec3 right{1.0f, 0.0f, 0.0f}, up{0.0f, 1.0f, 0.0f};
+};
+
+Filter filter_of(const Look& look, const CameraFrame& cam) {
+    if (!look.polarizer_deg) return {};
+    const double t = double(*look.polarizer_deg) * std::numbers::pi / 180.0;
+    return {true, float(std::cos(t)), float(std::sin(t)), cam.u, cam.v};
+}
+
 // Step 5: each sample's colour and coverage. Rays that miss see the background (nothing for an
-// output variable or a transparent background).
-void shade_samples(const ShadingInputs& in, const AovInputs& aov, const Environment& env, const Background& bg, std::size_t n,
-                   TileBuffers& b) {
+// output variable or a transparent background; half of it through the filter).
+void shade_samples(const ShadingInputs& in, const AovInputs& aov, const Filter& filter, const Environment& env,
+                   const Background& bg, std::size_t n, TileBuffers& b) {
+    const bool layers = !b.layers.empty();
     for (std::size_t i = 0; i < n; ++i) {
         const RTCRayHit& rh = b.primary[i];
         const glm::vec3 dir = direction_of(rh);
         if (!is_hit(rh)) {
             b.coverage[i] = 0.0f;
             b.colour[i] = glm::vec3(0.0f);
+            if (layers) b.layers[i] = SampleLayers{};
             if (aov.aov != Aov::Shaded) continue;
             if (bg.kind == Background::Kind::Environment) b.colour[i] = env.radiance(dir);
             else if (bg.kind == Background::Kind::Colour) b.colour[i] = bg.colour;
+            if (filter.on) b.colour[i] *= 0.5f;
             continue;
         }
         const glm::vec3 nrm = b.normal[i], view = -dir;
         b.coverage[i] = 1.0f;
-        b.colour[i] = aov.aov != Aov::Shaded ? aov_value(aov, view_cosine(nrm, view))
-                                             : shade(in, nrm, view, env.radiance(mirror_direction(nrm, view)), b.visibility[i]);
+        if (aov.aov != Aov::Shaded) {
+            b.colour[i] = aov_value(aov, view_cosine(nrm, view));
+            continue;
+        }
+        const glm::vec3 env_at_r = env.radiance(mirror_direction(nrm, view));
+        if (!filter.on && !layers) {
+            b.colour[i] = shade(in, nrm, view, env_at_r, b.visibility[i]);
+            continue;
+        }
+        const ShadedLayers l =
+            filter.on ? shade_layers_polarized(in, nrm, view, env_at_r, b.visibility[i],
+                                               polarizer_axis(filter.right, filter.up, view, filter.cos_t, filter.sin_t))
+                      : shade_layers(in, nrm, view, env_at_r, b.visibility[i]);
+        b.colour[i] = l.blinn_phong + l.mirror;
+        if (layers) {
+            const float c = view_cosine(nrm, view);
+            const fresnel::Polarized<glm::vec3> sp = reflectance_sp(in.fresnel, c);
+            SampleLayers& o = b.layers[i];
+            o.fresnel = reflectance(in.fresnel, c);
+            o.fresnel_s = sp.s;
+            o.fresnel_p = sp.p;
+            o.mirror = l.mirror;
+            o.blinn_phong = l.blinn_phong;
+        }
     }
 }
 
@@ -295,6 +396,54 @@ void resolve(const Tile& t, int spp, bool transparent, const TileBuffers& b, Ima
         }
 }
 
+// Step 6 for the layers, by the rules of Film::layers.
+void resolve_layers(const Tile& t, int spp, std::span<const Layer> layers, const TileBuffers& b, std::vector<Image>& out) {
+    std::size_t first = 0;
+    for (int py = t.y0; py < t.y1; ++py)
+        for (int px = t.x0; px < t.x1; ++px, first += std::size_t(spp)) {
+            SampleLayers sum;
+            glm::vec3 normal(0.0f), position(0.0f);
+            float visibility = 0.0f, hits = 0.0f, depth = std::numeric_limits<float>::infinity();
+            for (std::size_t i = first; i < first + std::size_t(spp); ++i) {
+                const SampleLayers& s = b.layers[i];
+                sum.mirror += s.mirror;
+                sum.blinn_phong += s.blinn_phong;
+                if (b.coverage[i] == 0.0f) continue;
+                hits += 1.0f;
+                sum.fresnel += s.fresnel;
+                sum.fresnel_s += s.fresnel_s;
+                sum.fresnel_p += s.fresnel_p;
+                sum.uv += s.uv;
+                normal += b.normal[i];
+                position += b.position[i];
+                visibility += b.visibility[i];
+                if (b.primary[i].ray.tfar < depth) { // the nearest hit's depth and material
+                    depth = b.primary[i].ray.tfar;
+                    sum.material = s.material;
+                }
+            }
+            const float all = 1.0f / float(spp), hit = hits > 0.0f ? 1.0f / hits : 0.0f;
+            for (std::size_t k = 0; k < layers.size(); ++k) {
+                float* o = out[k].at(px, py);
+                const auto put = [o](glm::vec3 v) { o[0] = v.x, o[1] = v.y, o[2] = v.z; };
+                switch (layers[k]) {
+                case Layer::Fresnel: put(sum.fresnel * hit); break;
+                case Layer::FresnelS: put(sum.fresnel_s * hit); break;
+                case Layer::FresnelP: put(sum.fresnel_p * hit); break;
+                case Layer::Mirror: put(sum.mirror * all); break;
+                case Layer::BlinnPhong: put(sum.blinn_phong * all); break;
+                case Layer::Normal: put(normal * hit); break;
+                case Layer::Position: put(position * hit); break;
+                case Layer::Depth: o[0] = depth; break;
+                case Layer::LightVisibility: o[0] = visibility * hit; break;
+                case Layer::Uv: o[0] = sum.uv.x * hit, o[1] = sum.uv.y * hit; break;
+                case Layer::MaterialId: o[0] = sum.material; break;
+                case Layer::Alpha: o[0] = hits * all; break;
+                }
+            }
+        }
+}
+
 } // namespace
 
 Image render(const Scene& scene, const Environment& env, const RenderSettings& settings) {
@@ -308,6 +457,10 @@ Image render(const SceneAccel& accel, const Environment& env, const RenderSettin
 }
 
 Image render(const SceneAccel& accel, const Environment& env, const ValidSettings& valid) {
+    return std::move(render_layers(accel, env, valid).beauty);
+}
+
+RenderedLayers render_layers(const SceneAccel& accel, const Environment& env, const ValidSettings& valid) {
     const RenderSettings& s = valid.get();
     const Film& film = s.film;
     const Scene& scene = accel.scene();
@@ -315,9 +468,12 @@ Image render(const SceneAccel& accel, const Environment& env, const ValidSetting
     const CameraFrame cam = camera_frame(s.camera, film);
     const ShadingInputs shading = resolve_shading(s.look, env);
     const AovInputs aov = resolve_aov(s.look, shading.fresnel);
+    const Filter filter = filter_of(s.look, cam);
     const float eps = float(1e-4 * std::clamp(scene_radius(scene.bounds()), 1e-3, kMaxSceneCoordinate * 1e-6));
     const bool transparent = film.background.kind == Background::Kind::Transparent;
-    Image img(film.width, film.height, transparent ? 4 : 3);
+    RenderedLayers out{Image(film.width, film.height, transparent ? 4 : 3), {}};
+    for (const Layer l : film.layers) out.layers.emplace_back(film.width, film.height, int(layer_info(l).channels.size()));
+    const bool with_layers = !film.layers.empty();
 
     // With trace_only the same primary and shadow rays are traced and nothing else is done: the
     // floor that bench/ compares the render against.
@@ -327,7 +483,7 @@ Image render(const SceneAccel& accel, const Environment& env, const ValidSetting
     std::atomic<bool> cancelled{false};
     std::mutex progress_mutex;
     const auto render_tiles = [&](const tbb::blocked_range<int>& range) {
-        TileBuffers b(film.spp);
+        TileBuffers b(film.spp, with_layers);
         for (int tile = range.begin(); tile != range.end(); ++tile) {
             if (s.runtime.cancel && s.runtime.cancel->load(std::memory_order_relaxed)) {
                 cancelled = true;
@@ -340,8 +496,9 @@ Image render(const SceneAccel& accel, const Environment& env, const ValidSetting
             shading_normals(scene, cam.origin, n, b);
             shadow_visibility(accel.impl(), s.look.shadows, shading.light_direction, eps, n, b);
             if (!s.runtime.trace_only) {
-                shade_samples(shading, aov, env, film.background, n, b);
-                resolve(t, film.spp, transparent, b, img);
+                shade_samples(shading, aov, filter, env, film.background, n, b);
+                resolve(t, film.spp, transparent, b, out.beauty);
+                if (with_layers) resolve_layers(t, film.spp, film.layers, b, out.layers);
             }
             // Counted and reported under one lock, so the reports never step backwards.
             const std::lock_guard lock(progress_mutex);
@@ -353,7 +510,7 @@ Image render(const SceneAccel& accel, const Environment& env, const ValidSetting
     tbb::task_arena arena(s.runtime.threads > 0 ? s.runtime.threads : tbb::task_arena::automatic);
     arena.execute([&] { tbb::parallel_for(tbb::blocked_range<int>(0, total, 1), render_tiles); });
     if (cancelled || (s.runtime.cancel && s.runtime.cancel->load())) throw Error("render cancelled");
-    return img;
+    return out;
 }
 
 } // namespace glance

@@ -290,6 +290,7 @@ void Viewer::on_drop(int count, const char** paths) {
 void Viewer::set_panel(int index) {
     const NotePanel panel = note_panels(settings_.look.material)[std::size_t(index)];
     settings_.look.fresnel = panel.fresnel;
+    if (!has_sp_split(panel.fresnel.model)) settings_.look.polarizer_deg.reset(); // the note's panels have no filter
     if (panel.range != range_) {
         range_ = panel.range;
         environment_changed(true);
@@ -420,6 +421,7 @@ void Viewer::draw_panel() {
                 if (!applies_to(mi.id, m.conductor.has_value())) continue;
                 if (ImGui::Selectable(std::string(mi.label).c_str(), mi.id == l.fresnel.model)) {
                     l.fresnel = FresnelChoice{mi.id};
+                    if (!has_sp_split(mi.id)) l.polarizer_deg.reset(); // the filter needs s and p
                     if (mi.parameter.required) l.fresnel = {mi.id, 1, {0.5, 0.5, 0.5}};
                     look = true;
                 }
@@ -450,6 +452,25 @@ void Viewer::draw_panel() {
         if (ImGui::Combo("output", &aov, outputs, 3)) {
             l.aov = Aov(aov);
             look = true;
+        }
+        // The note's polarizing filter (docs/FRESNEL.md): exact Fresnel's s and p parts.
+        bool filter = l.polarizer_deg.has_value();
+        if (ImGui::Checkbox("polarizing filter", &filter)) {
+            if (filter) {
+                l.polarizer_deg = 0.0f;
+                if (!has_sp_split(l.fresnel.model)) l.fresnel = FresnelChoice{FresnelModel::Exact};
+            } else {
+                l.polarizer_deg.reset();
+            }
+            look = true;
+        }
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("An ideal linear polarizer in front of the lens (switches to exact Fresnel)");
+        if (l.polarizer_deg) {
+            float deg = *l.polarizer_deg;
+            if (ImGui::SliderFloat("filter angle", &deg, -90.0f, 90.0f, "%.0f deg")) {
+                l.polarizer_deg = deg;
+                look = true;
+            }
         }
     }
 

@@ -20,6 +20,7 @@
 #include <fstream>
 #include <limits>
 #include <sstream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -105,8 +106,10 @@ std::vector<char> regions(const glance::Image& cpu_alpha, const glance::Image& g
 // The two backends on a scene: the colour under the environment background, and the coverage
 // from a transparent background.
 void compare(const glance::Scene& scene, const glance::Environment& env, const std::string& blend, const char* name,
-             double min_db = 40.0) {
+             double min_db = 40.0, std::optional<float> polarizer = std::nullopt, const char* material = nullptr) {
     glance::RenderSettings s = settings_for(scene, blend);
+    s.look.polarizer_deg = polarizer;
+    if (material) glance::apply_named_material(s.look.material, material);
     glance::Image gl, gl_alpha;
     RENDER_GL_OR_SKIP(gl, scene, env, s);
     const glance::Image cpu = glance::render(scene, env, s);
@@ -133,6 +136,12 @@ glance::Environment default_env() { return glance::load_environment("default"); 
 
 TEST(GlRender, MirrorSphereMatchesCpu) { compare(glance::load_scene("sphere"), default_env(), "constant:1", "sphere constant:1"); }
 TEST(GlRender, ExactSphereMatchesCpu) { compare(glance::load_scene("sphere"), default_env(), "exact", "sphere exact"); }
+TEST(GlRender, PolarizedSphereMatchesCpu) {
+    compare(glance::load_scene("sphere"), default_env(), "exact", "sphere exact, polarizer 30", 40.0, 30.0f);
+}
+TEST(GlRender, PolarizedGoldTeapotMatchesCpu) {
+    compare(glance::load_scene("teapot"), default_env(), "exact", "teapot gold, polarizer 90", 40.0, 90.0f, "gold");
+}
 TEST(GlRender, TeapotMatchesCpu) { compare(glance::load_scene("teapot"), default_env(), "schlick", "teapot schlick"); }
 
 std::string shared(const std::string& path) { return std::string(GLANCE_SHARED_DATA) + "/" + path; }
