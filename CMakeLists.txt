@@ -84,6 +84,7 @@ add_library(glance_objects OBJECT
   src/render/embree_scene.cpp
   src/render/sampling.cpp
   src/render/render.cpp
+  src/render/surface.cpp
   src/render/note_panels.cpp
   src/plot/canvas.cpp
   src/version/version.cpp

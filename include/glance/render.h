@@ -106,9 +106,18 @@ struct Film {
     std::vector<Layer> layers;
 };
 
+/// Which of Look::material's fields replace, on every mesh, what the model file's own materials
+/// give (glance/scene.h SurfaceMaterial; the CLI sets one for each look flag given). A mesh with
+/// no material of the file's, and every sphere, uses Look::material whole.
+struct LookOverrides {
+    bool diffuse = false, specular = false, shininess = false;
+    bool surface = false; ///< the Fresnel surface: ior, f0 or conductor
+};
+
 /// What the surface looks like.
 struct Look {
     Material material;
+    LookOverrides overrides;
     FresnelChoice fresnel; ///< the blend factor's model (glance/fresnel_model.h); default schlick
     bool shadows = false;  ///< cast a shadow ray toward the light
     Aov aov = Aov::Shaded;
@@ -149,6 +158,8 @@ class GLANCE_API ValidSettings {
     explicit ValidSettings(RenderSettings settings);
     const RenderSettings& get() const { return settings_; }
     void set_camera(const Camera& camera);
+    /// A new film size (a model file's camera's aspect ratio), checked as validate() checks it.
+    void set_film_size(int width, int height);
     void set_progress(std::function<void(int, int)> progress) { settings_.runtime.progress = std::move(progress); }
     void set_cancel(const std::atomic<bool>* cancel) { settings_.runtime.cancel = cancel; }
 

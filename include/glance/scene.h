@@ -59,7 +59,9 @@ struct SurfaceTexture {
 struct SurfaceMaterial {
     std::string name;
     glm::vec3 base_colour{0.8f};   ///< OBJ Kd; glTF baseColorFactor's RGB
-    float opacity = 1.0f;          ///< OBJ d; glTF baseColorFactor's alpha (alphaMode BLEND/MASK)
+    float opacity = 1.0f;          ///< OBJ d (or 1 − Tr); glTF baseColorFactor's alpha (alphaMode BLEND/MASK)
+    /// glTF alphaMode MASK's alphaCutoff (default 0.5): coverage is 1 where alpha ≥ it, else 0.
+    std::optional<float> alpha_cutoff;
     int base_colour_texture = -1;  ///< index into Scene::textures (OBJ map_Kd; glTF baseColorTexture)
     std::optional<glm::vec3> specular; ///< OBJ Ks (glTF: none, made from F0 and roughness)
     std::optional<float> shininess;    ///< OBJ Ns (glTF: none, made from roughness)

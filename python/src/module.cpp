@@ -237,17 +237,21 @@ glance::cli::RenderArgs render_args(const py::kwargs& options) {
         }
         const std::string text = option_text(key, v);
         if (key == "size")
-            a.size = text;
+            a.size = text, a.size_given = true;
         else if (key == "spp")
             a.spp = text;
         else if (key == "fov")
-            a.fov = text;
+            a.fov = text, a.fov_given = true;
         else if (key == "camera_pos")
             a.camera_pos = text;
         else if (key == "look_at")
             a.look_at = text;
         else if (key == "up")
-            a.up = text;
+            a.up = text, a.up_given = true;
+        else if (key == "camera")
+            a.camera = text;
+        else if (key == "polarizer")
+            a.polarizer = text;
         else if (key == "blend")
             a.blend = text;
         else if (key == "ior")
@@ -275,8 +279,8 @@ glance::cli::RenderArgs render_args(const py::kwargs& options) {
         else
             throw py::type_error(
                 "render() got an unexpected keyword argument '" + key +
-                "' (options: size, spp, fov, camera_pos, look_at, up, blend, ior, f0, diffuse, specular, "
-                "shininess, material, shadows, background, threads, backend, max_side, max_pixels)");
+                "' (options: size, spp, fov, camera_pos, look_at, up, camera, blend, ior, f0, diffuse, specular, "
+                "shininess, material, shadows, polarizer, background, threads, backend, max_side, max_pixels)");
     }
     return a;
 }

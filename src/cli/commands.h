@@ -57,6 +57,8 @@ struct RenderArgs {
     bool trace_only = false; ///< trace the rays only (the floor), write nothing
     std::string command_line; ///< stored in the image (WriteOptions::comment)
     std::string backend = "cpu"; ///< render only: cpu (Embree) or gl (OpenGL, glance/gl.h)
+    std::optional<std::string> camera;   ///< NAME|INDEX|auto: which of the model file's cameras
+    bool size_given = false, fov_given = false, up_given = false; ///< typed, not the defaults
     std::optional<std::string> polarizer; ///< DEG: the polarizing filter (Look::polarizer_deg)
     std::optional<std::string> aov;       ///< render only: layers beside the beauty, comma-separated
 };
@@ -70,6 +72,8 @@ struct RenderJob {
     EnvRange range = EnvRange::Hdr;
     float env_rotate = 0.0f;
     std::optional<glm::vec3> camera_pos, look_at;
+    std::optional<std::string> camera; ///< --camera as given
+    bool size_given = false, fov_given = false, up_given = false;
     ReadLimits read; ///< for the model and the map, and every file they name
 };
 
@@ -84,7 +88,9 @@ std::string layer_names();
 /// The checks an output image passes before any file is read: its format from its name, no PFM
 /// for a transparent background, the writing policy (check_writable), and not one of the inputs.
 ImageFormat check_output_image(const std::string& path, const RenderArgs& args, const RenderJob& job);
-/// The default camera framing the scene, then the user's placement (checked).
+/// The camera: the model file's (its first, or --camera NAME|INDEX; its aspect ratio sets the
+/// height unless --size was given) when no camera flag was given, otherwise the default framing
+/// the scene, then the user's placement (checked).
 void place_camera(ValidSettings& settings, const RenderJob& job, const Scene& scene);
 void warn(bool quiet, const std::string& message);
 void report_loading(const RenderArgs& args, const Scene& scene, const Environment& env);

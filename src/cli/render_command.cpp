@@ -48,22 +48,30 @@ void add_render_options(CLI::App& cmd, RenderArgs& a, OptionSet set) {
                    set == OptionSet::Render    ? "Image size WIDTHxHEIGHT"
                    : set == OptionSet::Compare ? "Size of each panel WIDTHxHEIGHT"
                                                : "Initial framebuffer size WIDTHxHEIGHT, in pixels at any screen scale")
-        ->capture_default_str();
+        ->capture_default_str()
+        ->each([&a](const std::string&) { a.size_given = true; });
     cmd.add_option("--spp", a.spp,
                    set == OptionSet::View ? "Stratified samples per pixel, one added per frame while the view is still"
                                           : "Stratified samples per pixel (1 = pixel centre)")
         ->capture_default_str();
-    cmd.add_option("--fov", a.fov, "Vertical field of view, degrees, in [0.01, 179]")->capture_default_str();
+    cmd.add_option("--fov", a.fov, "Vertical field of view, degrees, in [0.01, 179]")
+        ->capture_default_str()
+        ->each([&a](const std::string&) { a.fov_given = true; });
+    cmd.add_option("--camera", a.camera,
+                   "Which of the model file's cameras: NAME, INDEX (from 0) or auto (glance's framing); default: the "
+                   "file's first camera when no other camera flag is given");
     cmd.add_option("--camera-pos", a.camera_pos,
                    "Camera position x,y,z (default: on +Z, framing the model); within 1e5 model radii of its centre");
     cmd.add_option("--look-at", a.look_at, "Point the camera looks at x,y,z (default: the model's centre); same range");
-    cmd.add_option("--up", a.up, "Camera up vector x,y,z")->capture_default_str();
+    cmd.add_option("--up", a.up, "Camera up vector x,y,z")->capture_default_str()->each([&a](const std::string&) { a.up_given = true; });
     if (blend_and_range)
         cmd.add_option("--blend", a.blend, "Fresnel model of the blend factor F:\n" + model_help())->capture_default_str();
     cmd.add_option("--ior", a.ior, "Relative index of refraction eta in " + eta_range() + " (default 1.5)");
     cmd.add_option("--f0", a.f0, "Reflectance at normal incidence in " + f0_range() + ", instead of --ior");
     cmd.add_option("--material", a.material, "Named material, instead of --ior (see glance fresnel --help)");
-    cmd.add_option("--diffuse", a.diffuse, "Blinn-Phong kd r,g,b, each in [0, 1] (default 0.3,0.05,0.035)");
+    cmd.add_option("--diffuse", a.diffuse,
+                   "Blinn-Phong kd r,g,b, each in [0, 1] (default 0.3,0.05,0.035). This and the other look flags, when "
+                   "given, replace the model file's own values on every mesh (docs/MATERIALS.md)");
     cmd.add_option("--specular", a.specular, "Blinn-Phong ks r,g,b, each in [0, 1] (default 0.5,0.5,0.5)");
     cmd.add_option("--shininess", a.shininess, "Blinn-Phong exponent in [0, 1e6] (default 80)");
     if (set != OptionSet::Compare) // compare's filters are panels: --panels polarizer:DEG
@@ -112,6 +120,8 @@ RenderJob parse_render_args(const RenderArgs& a) {
     if (a.diffuse) m.diffuse = parse_vec3(*a.diffuse, "--diffuse");
     if (a.specular) m.specular = parse_vec3(*a.specular, "--specular");
     if (a.shininess) m.shininess = parse_number(*a.shininess, "--shininess");
+    s.look.overrides = {a.diffuse.has_value(), a.specular.has_value(), a.shininess.has_value(),
+                        a.ior.has_value() || a.f0.has_value() || a.material.has_value()};
     s.look.shadows = a.shadows;
     s.runtime.threads = parse_int(a.threads, "--threads", 0, 1024);
     s.runtime.trace_only = a.trace_only;
@@ -132,10 +142,48 @@ RenderJob parse_render_args(const RenderArgs& a) {
     }
     if (a.camera_pos) job.camera_pos = parse_vec3(*a.camera_pos, "--camera-pos");
     if (a.look_at) job.look_at = parse_vec3(*a.look_at, "--look-at");
+    job.camera = a.camera;
+    job.size_given = a.size_given, job.fov_given = a.fov_given, job.up_given = a.up_given;
     return job;
 }
 
+namespace {
+// The file's camera that --camera names (or the first, when it was not given and no other camera
+// flag was), or none: glance frames the scene.
+const SceneCamera* file_camera(const RenderJob& job, const Scene& scene) {
+    const bool flags = job.camera_pos || job.look_at || job.fov_given || job.up_given;
+    if (!job.camera) return flags || scene.cameras.empty() ? nullptr : &scene.cameras.front();
+    const std::string& want = *job.camera;
+    if (want == "auto") return nullptr;
+    for (const SceneCamera& c : scene.cameras)
+        if (c.name == want) return &c;
+    const bool digits = !want.empty() && want.size() < 10 && std::all_of(want.begin(), want.end(), [](char ch) { return ch >= '0' && ch <= '9'; });
+    if (digits && std::size_t(std::stoul(want)) < scene.cameras.size()) return &scene.cameras[std::stoul(want)];
+    std::string names;
+    for (std::size_t i = 0; i < scene.cameras.size() && i < 20; ++i) names += fmt::format("{}{} '{}'", i ? ", " : "", i, printable(scene.cameras[i].name));
+    throw Error(fmt::format("--camera: the model has no camera '{}' ({})", printable(want),
+                            scene.cameras.empty() ? std::string("it has none; auto frames it") : "it has: " + names + ", or auto"));
+}
+} // namespace
+
 void place_camera(ValidSettings& settings, const RenderJob& job, const Scene& scene) {
+    if (const SceneCamera* file = file_camera(job, scene)) {
+        Camera cam = file->camera;
+        if (job.camera_pos) cam.position = *job.camera_pos;
+        if (job.look_at) cam.look_at = *job.look_at;
+        if (job.fov_given) cam.fov_deg = settings.get().camera.fov_deg;
+        if (job.up_given) cam.up = settings.get().camera.up;
+        if (file->aspect && !job.size_given) {
+            // The file's aspect ratio at the width asked for (the default's, 800).
+            const int w = settings.get().film.width;
+            const double h = std::round(double(w) / double(*file->aspect));
+            if (!(h >= 1.0 && h <= double(1 << 20))) throw Error(fmt::format("--camera: the camera's aspect ratio {:g} makes no image", *file->aspect));
+            settings.set_film_size(w, int(h));
+        }
+        check_camera_placement(cam, scene.bounds());
+        settings.set_camera(cam);
+        return;
+    }
     const Film& film = settings.get().film;
     Camera cam = settings.get().camera;
     const Camera framed = frame_bounds(scene.bounds(), cam.fov_deg, float(film.width) / float(film.height));
@@ -382,7 +430,8 @@ int do_compare(const RenderArgs& a, const std::string& extra, bool panels_only) 
     const Environment ldr = hdr.to_ldr();
     report_loading(a, scene, hdr);
 
-    const int pw = job.settings.film.width, ph = job.settings.film.height, label_h = std::max(20, ph / 16);
+    for (ValidSettings& panel : settings) place_camera(panel, job, scene); // a file camera may set the panels' height
+    const int pw = settings.front().get().film.width, ph = settings.front().get().film.height, label_h = std::max(20, ph / 16);
     const int n = int(panels.size()), cols = n <= 4 ? std::min(n, 2) : 3, rows = (n + cols - 1) / cols;
     const std::int64_t sheet_w = std::int64_t(cols) * pw, sheet_h = std::int64_t(rows) * (ph + label_h);
     if (const std::string problem = image_size_problem(sheet_w, sheet_h, job.settings.film.limits); !problem.empty())
@@ -392,7 +441,6 @@ int do_compare(const RenderArgs& a, const std::string& extra, bool panels_only) 
     Progress progress(!a.quiet);
     const float scale = std::exp2(job.output.exposure);
     for (int i = 0; i < n; ++i) {
-        place_camera(settings[i], job, scene);
         settings[i].set_progress([&progress, i, n](int done, int total) { progress(i * total + done, n * total); });
         const Image img = render(accel, panels[i].ldr ? ldr : hdr, settings[i]);
         const int ox = (i % cols) * pw, oy = (i / cols) * (ph + label_h);

@@ -9,6 +9,7 @@
 #include "glance/materials.h"
 #include "io/memory.h"
 #include "sampling.h"
+#include "surface.h"
 
 #include <fmt/core.h>
 #include <glm/glm.hpp>
@@ -99,6 +100,13 @@ void validate(const RenderSettings& s) {
 }
 
 ValidSettings::ValidSettings(RenderSettings settings) : settings_(std::move(settings)) { validate(settings_); }
+
+void ValidSettings::set_film_size(int width, int height) {
+    Film film = settings_.film;
+    film.width = width, film.height = height;
+    validate_film(film);
+    settings_.film = film;
+}
 
 void ValidSettings::set_camera(const Camera& camera) {
     camera.validate();
@@ -328,11 +336,44 @@ Filter filter_of(const Look& look, const CameraFrame& cam) {
     return {true, float(std::cos(t)), float(std::sin(t)), cam.u, cam.v};
 }
 
+// The shading inputs of a hit: the look's, or its mesh's file material (surface.h), made again
+// at the hit from the texture and the vertex colours where they vary; opacity its coverage.
+struct Surfaces {
+    const Scene& scene;
+    const ShadingInputs& look;
+    const std::vector<ResolvedSurface>& file;
+
+    const ShadingInputs& at(const RTCRayHit& rh, ShadingInputs& scratch, float& opacity) const {
+        opacity = 1.0f;
+        if (rh.hit.geomID >= scene.meshes.size()) return look; // a sphere
+        const Mesh& m = scene.meshes[rh.hit.geomID];
+        if (m.material < 0 || std::size_t(m.material) >= file.size()) return look;
+        const ResolvedSurface& s = file[std::size_t(m.material)];
+        const bool colours = !m.colours.empty();
+        if (!s.varies(colours)) {
+            opacity = s.alpha_cutoff ? (s.base_factor.w >= *s.alpha_cutoff ? 1.0f : 0.0f) : s.base_factor.w;
+            return s.shading;
+        }
+        const std::uint32_t* tri = &m.indices[std::size_t(rh.hit.primID) * 3];
+        const float w0 = 1.0f - rh.hit.u - rh.hit.v;
+        glm::vec4 base = s.base_factor;
+        if (s.texture) {
+            const glm::vec2 uv = m.uvs.empty() ? glm::vec2(0.0f) : w0 * m.uvs[tri[0]] + rh.hit.u * m.uvs[tri[1]] + rh.hit.v * m.uvs[tri[2]];
+            base *= sample(*s.texture, uv);
+        }
+        if (colours) base *= w0 * m.colours[tri[0]] + rh.hit.u * m.colours[tri[1]] + rh.hit.v * m.colours[tri[2]];
+        scratch = s.shading;
+        shade_inputs_at(s, base, scratch, opacity);
+        return scratch;
+    }
+};
+
 // Step 5: each sample's colour and coverage. Rays that miss see the background (nothing for an
 // output variable or a transparent background; half of it through the filter).
-void shade_samples(const ShadingInputs& in, const AovInputs& aov, const Filter& filter, const Environment& env,
+void shade_samples(const Surfaces& surfaces, const AovInputs& aov, const Filter& filter, const Environment& env,
                    const Background& bg, std::size_t n, TileBuffers& b) {
-    const bool layers = !b.layers.empty();
+    const bool layers = !b.layers.empty(), transparent = bg.kind == Background::Kind::Transparent;
+    ShadingInputs scratch;
     for (std::size_t i = 0; i < n; ++i) {
         const RTCRayHit& rh = b.primary[i];
         const glm::vec3 dir = direction_of(rh);
@@ -347,7 +388,9 @@ void shade_samples(const ShadingInputs& in, const AovInputs& aov, const Filter& 
             continue;
         }
         const glm::vec3 nrm = b.normal[i], view = -dir;
-        b.coverage[i] = 1.0f;
+        float opacity = 1.0f;
+        const ShadingInputs& in = surfaces.file.empty() ? surfaces.look : surfaces.at(rh, scratch, opacity);
+        b.coverage[i] = opacity;
         if (aov.aov != Aov::Shaded) {
             b.colour[i] = aov_value(aov, view_cosine(nrm, view));
             continue;
@@ -355,6 +398,7 @@ void shade_samples(const ShadingInputs& in, const AovInputs& aov, const Filter& 
         const glm::vec3 env_at_r = env.radiance(mirror_direction(nrm, view));
         if (!filter.on && !layers) {
             b.colour[i] = shade(in, nrm, view, env_at_r, b.visibility[i]);
+            if (transparent) b.colour[i] *= opacity;
             continue;
         }
         const ShadedLayers l =
@@ -362,6 +406,7 @@ void shade_samples(const ShadingInputs& in, const AovInputs& aov, const Filter& 
                                                polarizer_axis(filter.right, filter.up, view, filter.cos_t, filter.sin_t))
                       : shade_layers(in, nrm, view, env_at_r, b.visibility[i]);
         b.colour[i] = l.blinn_phong + l.mirror;
+        if (transparent) b.colour[i] *= opacity; // premultiplied until resolve() divides by the coverage
         if (layers) {
             const float c = view_cosine(nrm, view);
             const fresnel::Polarized<glm::vec3> sp = reflectance_sp(in.fresnel, c);
@@ -369,8 +414,8 @@ void shade_samples(const ShadingInputs& in, const AovInputs& aov, const Filter& 
             o.fresnel = reflectance(in.fresnel, c);
             o.fresnel_s = sp.s;
             o.fresnel_p = sp.p;
-            o.mirror = l.mirror;
-            o.blinn_phong = l.blinn_phong;
+            o.mirror = transparent ? l.mirror * opacity : l.mirror;
+            o.blinn_phong = transparent ? l.blinn_phong * opacity : l.blinn_phong;
         }
     }
 }
@@ -403,12 +448,13 @@ void resolve_layers(const Tile& t, int spp, std::span<const Layer> layers, const
         for (int px = t.x0; px < t.x1; ++px, first += std::size_t(spp)) {
             SampleLayers sum;
             glm::vec3 normal(0.0f), position(0.0f);
-            float visibility = 0.0f, hits = 0.0f, depth = std::numeric_limits<float>::infinity();
+            float visibility = 0.0f, hits = 0.0f, coverage = 0.0f, depth = std::numeric_limits<float>::infinity();
             for (std::size_t i = first; i < first + std::size_t(spp); ++i) {
                 const SampleLayers& s = b.layers[i];
                 sum.mirror += s.mirror;
                 sum.blinn_phong += s.blinn_phong;
-                if (b.coverage[i] == 0.0f) continue;
+                coverage += b.coverage[i];
+                if (!is_hit(b.primary[i])) continue;
                 hits += 1.0f;
                 sum.fresnel += s.fresnel;
                 sum.fresnel_s += s.fresnel_s;
@@ -438,7 +484,7 @@ void resolve_layers(const Tile& t, int spp, std::span<const Layer> layers, const
                 case Layer::LightVisibility: o[0] = visibility * hit; break;
                 case Layer::Uv: o[0] = sum.uv.x * hit, o[1] = sum.uv.y * hit; break;
                 case Layer::MaterialId: o[0] = sum.material; break;
-                case Layer::Alpha: o[0] = hits * all; break;
+                case Layer::Alpha: o[0] = coverage * all; break;
                 }
             }
         }
@@ -469,6 +515,8 @@ RenderedLayers render_layers(const SceneAccel& accel, const Environment& env, co
     const ShadingInputs shading = resolve_shading(s.look, env);
     const AovInputs aov = resolve_aov(s.look, shading.fresnel);
     const Filter filter = filter_of(s.look, cam);
+    const std::vector<ResolvedSurface> file_surfaces = resolve_surfaces(scene, s.look, shading);
+    const Surfaces surfaces{scene, shading, file_surfaces};
     const float eps = float(1e-4 * std::clamp(scene_radius(scene.bounds()), 1e-3, kMaxSceneCoordinate * 1e-6));
     const bool transparent = film.background.kind == Background::Kind::Transparent;
     RenderedLayers out{Image(film.width, film.height, transparent ? 4 : 3), {}};
@@ -496,7 +544,7 @@ RenderedLayers render_layers(const SceneAccel& accel, const Environment& env, co
             shading_normals(scene, cam.origin, n, b);
             shadow_visibility(accel.impl(), s.look.shadows, shading.light_direction, eps, n, b);
             if (!s.runtime.trace_only) {
-                shade_samples(shading, aov, filter, env, film.background, n, b);
+                shade_samples(surfaces, aov, filter, env, film.background, n, b);
                 resolve(t, film.spp, transparent, b, out.beauty);
                 if (with_layers) resolve_layers(t, film.spp, film.layers, b, out.layers);
             }

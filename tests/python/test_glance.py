@@ -173,6 +173,19 @@ def test_render_equals_the_cli_pfm_bit_for_bit(model, options, flags):
     assert np.array_equal(img, cli)
 
 
+def test_polarizer_equals_the_cli_bit_for_bit():
+    with tempfile.TemporaryDirectory() as d:
+        out = os.path.join(d, "cli.pfm")
+        subprocess.run([GLANCE, "render", "sphere", "--size", "40x40", "--spp", "2", "--blend", "exact", "--polarizer", "30",
+                        "-q", "-o", out], check=True)
+        cli = read_pfm(out)
+    img = glance.render(glance.Scene.load("sphere"), glance.Environment.load("default"), size=(40, 40), spp=2, blend="exact",
+                        polarizer=30)
+    assert np.array_equal(img, cli)
+    with pytest.raises(ValueError, match="polarizer"):
+        glance.render(glance.Scene.load("sphere"), glance.Environment.load("default"), size=(8, 8), polarizer=30)
+
+
 def test_gl_backend_equals_the_cli_gl_backend():
     with tempfile.TemporaryDirectory() as d:
         out = os.path.join(d, "gl.pfm")
