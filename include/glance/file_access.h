@@ -6,7 +6,7 @@
 //   size is known from fstat before a byte is read and checked against ReadLimits; or, because
 //   the user chose it, a FIFO or "-" (standard input), read until the limit and refused past it.
 //   Folders, devices and sockets are refused.
-// * A file that a file names (a glTF buffer or image, later an OBJ's mtllib and textures):
+// * A file that a file names (a glTF buffer or image, an OBJ's mtllib and its textures):
 //   the reference must be a relative path (no absolute path, no "..", no scheme such as file:,
 //   no NUL or backslash); it is opened beneath the referring file's folder and must, after
 //   every symbolic link is resolved, still lie inside that folder; it must be a regular file;
@@ -26,6 +26,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace glance {
@@ -116,6 +117,14 @@ class GLANCE_API ReferencedFiles {
     std::string resolve(std::string_view uri, std::string_view what) const;
 
     const std::string& referrer() const { return referrer_; }
+    /// The same policy (file system, folder, limits) with messages naming another referrer: for
+    /// a file this one names whose own references resolve against the same folder (an OBJ's
+    /// .mtl and its textures), or for a line ("m.obj:12").
+    ReferencedFiles with_referrer(std::string referrer) const {
+        ReferencedFiles r = *this;
+        r.referrer_ = std::move(referrer);
+        return r;
+    }
 
   private:
     const FileSystem* fs_;
