@@ -37,7 +37,9 @@ struct Mesh {
     std::vector<glm::vec3> positions;
     std::vector<glm::vec3> normals; ///< same size as positions
     std::vector<std::uint32_t> indices; ///< three per triangle
-    std::vector<glm::vec2> uvs;     ///< empty, or one per position (glTF TEXCOORD_0, OBJ vt; v down as in glTF)
+    /// empty, or one per position: glTF TEXCOORD_n (n: the base colour texture's texCoord, else 0)
+    /// or OBJ vt as (u, 1 − v); v down, as in glTF. A mesh with a texture but no uvs samples (0, 0).
+    std::vector<glm::vec2> uvs;
     std::vector<glm::vec4> colours; ///< empty, or one per position: linear RGBA (glTF COLOR_0)
     int material = -1;              ///< index into Scene::materials; −1: the render's own look
     std::size_t triangle_count() const { return indices.size() / 3; }
@@ -59,13 +61,15 @@ struct SurfaceTexture {
 struct SurfaceMaterial {
     std::string name;
     glm::vec3 base_colour{0.8f};   ///< OBJ Kd; glTF baseColorFactor's RGB
-    float opacity = 1.0f;          ///< OBJ d; glTF baseColorFactor's alpha (alphaMode BLEND/MASK)
+    float opacity = 1.0f;          ///< OBJ d (or 1 − Tr); glTF baseColorFactor's alpha (alphaMode BLEND/MASK)
+    /// glTF alphaMode MASK's alphaCutoff (default 0.5): coverage is 1 where alpha ≥ it, else 0.
+    std::optional<float> alpha_cutoff;
     int base_colour_texture = -1;  ///< index into Scene::textures (OBJ map_Kd; glTF baseColorTexture)
     std::optional<glm::vec3> specular; ///< OBJ Ks (glTF: none, made from F0 and roughness)
     std::optional<float> shininess;    ///< OBJ Ns (glTF: none, made from roughness)
     float metallic = 0.0f;         ///< glTF metallicFactor (OBJ: 0)
     float roughness = 1.0f;        ///< glTF roughnessFactor (OBJ: unused)
-    std::optional<float> ior;      ///< OBJ Ni; glTF KHR_materials_ior (else 1.5 for glTF)
+    std::optional<float> ior;      ///< OBJ Ni; glTF KHR_materials_ior (else 1.5 for glTF; 0: its F0 = 1 case)
     bool gltf = false;             ///< which file format's mapping applies
 };
 
@@ -93,6 +97,7 @@ struct GLANCE_API Bounds {
 struct LoadReport {
     long long degenerate_triangles = 0; ///< skipped: zero area or non-finite positions
     long long repaired_normals = 0;     ///< zero-length or non-finite normals recomputed
+    long long skipped_cameras = 0;      ///< glTF cameras not kept: orthographic, or unusable (Camera::validate)
 };
 
 struct GLANCE_API Scene {
@@ -112,7 +117,7 @@ struct GLANCE_API Scene {
 /// model with nothing renderable is an error.
 GLANCE_API Scene load_scene(const std::string& spec, const ReadLimits& limits = {});
 /// Throws glance::Error if rendering the scene would need more than 75% of available_bytes
-/// (default: the machine's physical memory).
+/// (default: the machine's physical memory); its texels, uvs and colours count too.
 GLANCE_API void check_memory_for(const Scene& scene, const std::string& name, double available_bytes = 0.0);
 /// The same from counts, before a model is expanded (a glTF node graph).
 GLANCE_API void check_memory_for_counts(std::uint64_t triangles, std::uint64_t vertices, const std::string& name,
@@ -125,10 +130,13 @@ struct GltfLimits {
 
 GLANCE_API Scene load_obj(const std::string& path, const ReadLimits& limits = {});
 GLANCE_API Scene load_gltf(const std::string& path, const ReadLimits& limits = {});
-/// The same from memory (name for messages).
+/// The same from memory (name for messages). An OBJ's mtllib files, and the map_Kd textures of
+/// the materials its faces use, are read through files (the policy, rooted at the model's
+/// folder); with files null (a model from memory or standard input) mtllib is an error.
 GLANCE_API Scene parse_obj(std::string_view text, const std::string& name);
-/// A .gltf's external buffers are read through files (the policy, rooted at the model's
-/// folder); with files null only embedded (data: or GLB) buffers are allowed.
+GLANCE_API Scene parse_obj(std::string_view text, const std::string& name, const ReferencedFiles* files);
+/// A .gltf's external buffers and images are read through files (the policy, rooted at the
+/// model's folder); with files null only embedded (data: or GLB) buffers and images are allowed.
 GLANCE_API Scene parse_gltf(const std::vector<unsigned char>& bytes, const std::string& name, bool binary,
                  const ReferencedFiles* files = nullptr, const GltfLimits& limits = {});
 GLANCE_API Mesh make_torus(float major_radius = 1.0f, float minor_radius = 0.4f, int segments = 128, int sides = 64);

@@ -3,6 +3,7 @@
 #include "glance/error.h"
 #include "glance/file_access.h"
 #include "io/memory.h"
+#include "scene/texture.h"
 
 #include <glm/glm.hpp>
 
@@ -129,20 +130,28 @@ void compute_smooth_normals(Mesh& mesh, LoadReport& report) {
     }
 }
 
-void check_memory_for_counts(std::uint64_t triangles, std::uint64_t vertices, const std::string& name, double available_bytes) {
-    // What rendering will add: Embree's copy of the vertices and indices and its BVH, about
-    // 100 bytes a triangle at high build quality (Embree 3 documentation, "Memory"), besides the
-    // mesh itself (24 bytes a vertex, 12 a triangle).
-    const double need = double(triangles) * 112.0 + double(vertices) * 36.0;
+namespace {
+// What rendering will add: Embree's copy of the vertices and indices and its BVH, about 100
+// bytes a triangle at high build quality (Embree 3 documentation, "Memory"), besides the mesh
+// itself (24 bytes a vertex, 12 a triangle) and what its surfaces carry (uvs, colours, texels).
+void check_memory_need(std::uint64_t triangles, std::uint64_t vertices, double surface_bytes, const std::string& name,
+                       double available_bytes) {
+    const double need = double(triangles) * 112.0 + double(vertices) * 36.0 + surface_bytes;
     if (io::exceeds_memory(need, available_bytes))
-        throw Error(name + ": " + std::to_string(triangles) + " triangles need about " +
+        throw Error(name + ": " + std::to_string(triangles) + " triangles" +
+                    (surface_bytes > 0.0 ? std::string(" and their textures") : std::string()) + " need about " +
                     std::to_string(std::uint64_t(need / double(1 << 20))) + " MiB to render, more than this machine has");
+}
+} // namespace
+
+void check_memory_for_counts(std::uint64_t triangles, std::uint64_t vertices, const std::string& name, double available_bytes) {
+    check_memory_need(triangles, vertices, 0.0, name, available_bytes);
 }
 
 void check_memory_for(const Scene& scene, const std::string& name, double available_bytes) {
     std::size_t vertices = 0;
     for (const Mesh& m : scene.meshes) vertices += m.positions.size();
-    check_memory_for_counts(scene.triangle_count(), vertices, name, available_bytes);
+    check_memory_need(scene.triangle_count(), vertices, detail::surface_data_bytes(scene), name, available_bytes);
 }
 
 namespace {
