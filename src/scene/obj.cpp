@@ -1,16 +1,29 @@
 // Wavefront OBJ, glance's own parser: one pass over the text, every number through std::from_chars,
 // so a number parses completely or the file is refused as "<file>:<line>: <problem>". Read: v, vn,
-// vt (kept, not used yet), f (v, v/vt, v//vn, v/vt/vn; negative = relative), o and g (each starts a
-// new mesh). Everything else (mtllib, usemtl, s, l, p, vw, curves, comments) is skipped unparsed.
-// Polygons: quads split along the shorter valid diagonal, larger ones (up to 256 corners) by ear
-// clipping in the plane of Newell's normal.
+// vt, f (v, v/vt, v//vn, v/vt/vn; negative = relative), o and g (each starts a new mesh), mtllib
+// (material libraries, mtl.cpp, read through the file policy of glance/file_access.h) and usemtl
+// (each run of faces with one o/g name and one material becomes a mesh). Everything else (s, l,
+// p, vw, curves, comments) is skipped unparsed. Polygons: quads split along the shorter valid
+// diagonal, larger ones (up to 256 corners) by ear clipping in the plane of Newell's normal.
+//
+// Materials (docs/MATERIALS.md): usemtl must name a material of the mtllib files, wherever mtllib
+// stands in the file, or the file is refused at that usemtl's line; in a file without mtllib,
+// usemtl names nothing and the meshes take the render's own look. A model without a folder (from
+// memory or standard input) may not name an mtllib. Only the materials of drawn faces are kept,
+// in the order of first use, and only their map_Kd textures are read (once per file).
 #include "glance/error.h"
 #include "glance/file_access.h"
 #include "glance/scene.h"
+#include "scene/mtl.h"
+#include "scene/quote.h"
+#include "scene/texture.h"
 
 #include <glm/glm.hpp>
 
 #include <algorithm>
+#include <filesystem>
+#include <unordered_map>
+#include <unordered_set>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
@@ -26,30 +39,13 @@ namespace glance {
 
 namespace {
 
+using detail::quote;
+
 constexpr std::uint32_t kNone = 0xFFFFFFFFu; // no vt / vn on this corner
 constexpr std::size_t kMaxPolygon = 256;     // ear clipping is O(n^2): larger polygons are refused
-constexpr std::size_t kQuoteChars = 40;      // of an offending token, in messages
 
 bool is_blank(char c) { return c == ' ' || c == '\t'; }
 bool is_eol(char c) { return c == '\n' || c == '\r'; }
-
-/// A token for a one-line message: at most kQuoteChars, control and non-ASCII bytes as \xNN.
-std::string quote(std::string_view token) {
-    std::string out = "'";
-    for (std::size_t i = 0; i < token.size() && i < kQuoteChars; ++i) {
-        const unsigned char c = static_cast<unsigned char>(token[i]);
-        if (c >= 0x20 && c < 0x7f) {
-            out.push_back(char(c));
-        } else {
-            char buf[8];
-            std::snprintf(buf, sizeof buf, "\\x%02x", c);
-            out += buf;
-        }
-    }
-    if (token.size() > kQuoteChars) out += "...";
-    out.push_back('\'');
-    return out;
-}
 
 struct Corner {
     std::uint32_t v, vt, vn; // 0-based; vt, vn may be kNone
@@ -68,9 +64,17 @@ struct ForwardRef {
     long long index;
 };
 
+/// A run of faces with one o/g name and one usemtl material: one mesh.
 struct Shape {
     std::string name;
     std::size_t first_face, first_corner; // first_corner counts corners, for reserving
+    int material = -1;                    // index into Parser::used_materials, or −1
+};
+
+/// A material name that usemtl gave, in the order of first use.
+struct UsedMaterial {
+    std::string name;
+    std::size_t line; // of its first use
 };
 
 /// Corners in blocks (no reallocation, no copying as the file grows). A face never straddles two
@@ -122,7 +126,8 @@ class CornerReader {
 /// 0-based indices), grouped by o/g.
 class Parser {
   public:
-    Parser(std::string_view text, const std::string& name) : p_(text.data()), end_(text.data() + text.size()), name_(name) {
+    Parser(std::string_view text, const std::string& name, const ReferencedFiles* files)
+        : p_(text.data()), end_(text.data() + text.size()), name_(name), files_(files) {
         if (text.size() >= 3 && text.compare(0, 3, "\xEF\xBB\xBF") == 0) p_ += 3; // UTF-8 BOM
         shapes.push_back({"", 0, 0});                                           // faces before any o/g
     }
@@ -146,7 +151,19 @@ class Parser {
         }
         if (positions.size() >= kNone || normals.size() >= kNone || texcoords.size() >= kNone)
             fail_at(line_, "more than 2^32 - 2 vertices, normals or texture coordinates");
+        // usemtl names a material of the mtllib files, wherever in the file mtllib stands; a file
+        // that names no library at all ("usemtl default" from exporters without materials) gets
+        // the render's own look.
+        if (mtllib_seen_)
+            for (const UsedMaterial& u : used_materials)
+                if (!library.find(u.name))
+                    fail_at(u.line, "usemtl " + quote(u.name) + ": no such material in the mtllib files");
     }
+
+    /// The materials of the mtllib files, and those usemtl named (indices of Shape::material).
+    detail::MtlLibrary library;
+    std::vector<UsedMaterial> used_materials;
+    bool has_library() const { return mtllib_seen_; }
 
     std::vector<glm::vec3> positions, normals, texcoords; // texcoords: (u, v, w), v and w default 0
     CornerStore corners;
@@ -158,9 +175,14 @@ class Parser {
     const char* p_;
     const char* end_;
     const std::string& name_;
+    const ReferencedFiles* files_;
     std::size_t line_ = 1;
     std::vector<ForwardRef> forward_;
     long long forward_max_[3] = {0, 0, 0};
+    bool mtllib_seen_ = false;
+    std::unordered_set<std::string> mtllib_names_, mtllib_files_; // as written; canonical paths
+    std::unordered_map<std::string, int> material_slots_;         // name -> index in used_materials
+    int material_ = -1;                                           // the current usemtl
 
     [[noreturn, gnu::cold, gnu::noinline]] void fail_at(std::size_t line, const std::string& problem) const {
         throw Error(name_ + ":" + std::to_string(line) + ": " + problem);
@@ -207,6 +229,12 @@ class Parser {
         case 'o':
         case 'g':
             if (is_blank(c1)) group(*p_);
+            return;
+        case 'm':
+            if (keyword("mtllib")) mtllib();
+            return;
+        case 'u':
+            if (keyword("usemtl")) usemtl();
             return;
         default:
             return; // not used by glance: skipped without parsing
@@ -379,15 +407,76 @@ class Parser {
         if (shapes.back().first_face == face_sizes.size()) {
             shapes.back().name = std::move(name); // no faces since the last o/g: that one makes no mesh
         } else {
-            shapes.push_back({std::move(name), face_sizes.size(), corner_count});
+            shapes.push_back({std::move(name), face_sizes.size(), corner_count, material_});
         }
         p_ = eol;
     }
+
+    /// The statement at p_ is this keyword, followed by a blank or the end of the line.
+    bool keyword(std::string_view word) const {
+        return std::size_t(end_ - p_) >= word.size() && std::string_view(p_, word.size()) == word &&
+               (p_ + word.size() == end_ || is_blank(p_[word.size()]) || is_eol(p_[word.size()]));
+    }
+    /// The rest of the line after a keyword of n characters, without its surrounding blanks.
+    std::string_view rest_after(std::size_t n) {
+        const char* b = p_ + n;
+        const char* eol = b;
+        while (eol < end_ && !is_eol(*eol)) ++eol;
+        p_ = eol;
+        while (b < eol && is_blank(*b)) ++b;
+        const char* e = eol;
+        while (e > b && is_blank(e[-1])) --e;
+        return {b, std::size_t(e - b)};
+    }
+
+    /// usemtl NAME (the rest of the line, as newmtl names it): the faces after it form new meshes
+    /// with that material, until the next usemtl.
+    void usemtl() {
+        const std::string_view n = rest_after(6);
+        if (n.empty()) fail("usemtl without a material name");
+        const auto [it, fresh] = material_slots_.emplace(std::string(n), int(used_materials.size()));
+        if (fresh) used_materials.push_back({it->first, line_});
+        material_ = it->second;
+        if (shapes.back().first_face == face_sizes.size()) {
+            shapes.back().material = material_; // no faces since the last o/g/usemtl
+        } else {
+            shapes.push_back({shapes.back().name, face_sizes.size(), corner_count, material_});
+        }
+    }
+
+    /// mtllib FILE... (names separated by blanks, as the OBJ specification has it): each file is
+    /// read once, through the file policy, and its materials added to the library.
+    void mtllib() {
+        const std::string_view all = rest_after(6);
+        mtllib_seen_ = true;
+        for (std::size_t i = 0; i < all.size();) {
+            while (i < all.size() && is_blank(all[i])) ++i;
+            std::size_t j = i;
+            while (j < all.size() && !is_blank(all[j])) ++j;
+            if (j > i) read_library(all.substr(i, j - i));
+            i = j;
+        }
+    }
+    void read_library(std::string_view ref) {
+        if (!mtllib_names_.emplace(ref).second) return; // this reference was read already
+        const std::string here = name_ + ":" + std::to_string(line_);
+        if (!files_)
+            throw Error(here + ": mtllib '" + printable(ref.substr(0, 200)) +
+                        "' names a file, and a model read from memory or standard input has no folder to read it from");
+        const ReferencedFiles refs = files_->with_referrer(here);
+        if (!mtllib_files_.insert(refs.resolve(ref, "mtllib")).second) return; // the same file by another name
+        const std::vector<unsigned char> text = refs.read(ref, std::nullopt, "mtllib");
+        // Named in its own messages by its path beside the model's ("dir/a.mtl:7: ...").
+        const std::string rel = check_relative_reference(ref, here, "mtllib");
+        const std::string shown = (std::filesystem::path(name_).parent_path() / rel).string();
+        library.parse(std::string_view(reinterpret_cast<const char*>(text.data()), text.size()), printable(shown));
+    }
 };
 
-/// (position, normal) -> mesh vertex, for one mesh at a time. The first normal seen with a
-/// position sits in a slot indexed by the position (no hashing, local in memory); other normals of
-/// that position go to an open-addressing table. Both are stamped per mesh, so nothing is cleared.
+/// (position, texture coordinate, normal) -> mesh vertex, for one mesh at a time. The first
+/// (vt, vn) seen with a position sits in a slot indexed by the position (no hashing, local in
+/// memory); other pairs of that position go to an open-addressing table. Both are stamped per
+/// mesh, so nothing is cleared.
 class Welder {
   public:
     explicit Welder(std::size_t positions) : slots_(positions) {}
@@ -395,43 +484,44 @@ class Welder {
         ++stamp_;
         live_ = 0;
     }
-    /// The vertex of (v, vn) in this mesh, or `fresh` after recording it as that vertex.
-    std::uint32_t find_or_add(std::uint32_t v, std::uint32_t vn, std::uint32_t fresh) {
+    /// The vertex of (v, vt, vn) in this mesh, or `fresh` after recording it as that vertex.
+    std::uint32_t find_or_add(std::uint32_t v, std::uint32_t vt, std::uint32_t vn, std::uint32_t fresh) {
         Slot& s = slots_[v];
         if (s.stamp != stamp_) {
-            s = {stamp_, vn, fresh};
+            s = {stamp_, vt, vn, fresh};
             return fresh;
         }
-        if (s.vn == vn) return s.id;
-        return find_or_add_other(std::uint64_t(v) << 32 | vn, fresh);
+        if (s.vt == vt && s.vn == vn) return s.id;
+        return find_or_add_other(v, std::uint64_t(vt) << 32 | vn, fresh);
     }
 
   private:
     struct Slot {
-        std::uint32_t stamp = 0, vn = 0, id = 0;
+        std::uint32_t stamp = 0, vt = 0, vn = 0, id = 0;
     };
     struct Entry {
-        std::uint64_t key = 0;
-        std::uint32_t id = 0, stamp = 0;
+        std::uint64_t attributes = 0; // vt << 32 | vn
+        std::uint32_t v = 0, id = 0, stamp = 0;
     };
     std::vector<Slot> slots_;
     std::vector<Entry> table_; // size a power of two, at most half full of this mesh's entries
     std::size_t live_ = 0;
     std::uint32_t stamp_ = 0;
 
-    std::size_t home(std::uint64_t key) const {
-        return std::size_t((key * 0x9E3779B97F4A7C15ull) >> 32) & (table_.size() - 1);
+    std::size_t home(std::uint32_t v, std::uint64_t attributes) const {
+        const std::uint64_t h = (attributes ^ (std::uint64_t(v) * 0xC2B2AE3D27D4EB4Full)) * 0x9E3779B97F4A7C15ull;
+        return std::size_t(h >> 32) & (table_.size() - 1);
     }
-    std::uint32_t find_or_add_other(std::uint64_t key, std::uint32_t fresh) {
+    std::uint32_t find_or_add_other(std::uint32_t v, std::uint64_t attributes, std::uint32_t fresh) {
         if (2 * (live_ + 1) > table_.size()) grow();
-        for (std::size_t i = home(key);; i = (i + 1) & (table_.size() - 1)) {
+        for (std::size_t i = home(v, attributes);; i = (i + 1) & (table_.size() - 1)) {
             Entry& e = table_[i];
             if (e.stamp != stamp_) { // empty, or left by an earlier mesh
-                e = {key, fresh, stamp_};
+                e = {attributes, v, fresh, stamp_};
                 ++live_;
                 return fresh;
             }
-            if (e.key == key) return e.id;
+            if (e.v == v && e.attributes == attributes) return e.id;
         }
     }
     void grow() {
@@ -439,7 +529,7 @@ class Welder {
         table_.assign(std::max<std::size_t>(64, old.size() * 2), Entry{});
         for (const Entry& e : old)
             if (e.stamp == stamp_) {
-                std::size_t i = home(e.key);
+                std::size_t i = home(e.v, e.attributes);
                 while (table_[i].stamp == stamp_) i = (i + 1) & (table_.size() - 1);
                 table_[i] = e;
             }
@@ -554,11 +644,47 @@ class Triangulator {
 } // namespace
 
 namespace {
-/// Pass 2: the parsed faces into meshes (welded per (v, vn), polygons triangulated, normals
-/// checked or computed).
-Scene build_meshes(const Parser& obj) {
-    Scene scene;
+/// The materials the meshes use, in the order of first use, into scene.materials; their map_Kd
+/// textures read through the file policy (rooted at the model's folder, as the .mtl files are)
+/// and decoded once per file. Returns each usemtl name's material index (−1: none).
+std::vector<int> add_materials(const Parser& obj, const ReferencedFiles* files, const std::string& name, Scene& scene) {
+    std::vector<int> index(obj.used_materials.size(), -1);
+    if (!obj.has_library() || !files) return index; // no library: usemtl names nothing glance draws
+    std::vector<char> drawn(obj.used_materials.size(), 0);
+    for (std::size_t s = 0; s < obj.shapes.size(); ++s) {
+        const std::size_t face_end = s + 1 == obj.shapes.size() ? obj.face_sizes.size() : obj.shapes[s + 1].first_face;
+        if (obj.shapes[s].material >= 0 && obj.shapes[s].first_face < face_end) drawn[std::size_t(obj.shapes[s].material)] = 1;
+    }
+    detail::TextureBudget budget(name);
+    std::unordered_map<std::string, int> textures; // canonical path, and "clamp" -> index in scene.textures
+    for (std::size_t k = 0; k < obj.used_materials.size(); ++k) {
+        if (!drawn[k]) continue;
+        const detail::MtlMaterial& m = *obj.library.find(obj.used_materials[k].name); // checked by Parser::run
+        SurfaceMaterial material = m.material;
+        if (!m.map_kd.empty()) {
+            const std::string here = m.file + ":" + std::to_string(m.map_kd_line);
+            const ReferencedFiles refs = files->with_referrer(here);
+            const std::string key = refs.resolve(m.map_kd, "map_Kd") + (m.map_kd_clamp ? "\nclamp" : "");
+            const auto [it, fresh] = textures.emplace(key, int(scene.textures.size()));
+            if (fresh) {
+                const std::vector<unsigned char> bytes = refs.read(m.map_kd, std::nullopt, "map_Kd");
+                SurfaceTexture t = budget.decode(bytes, here + ": map_Kd '" + printable(m.map_kd.substr(0, 200)) + "'", m.map_kd);
+                if (m.map_kd_clamp) t.wrap_s = t.wrap_t = SurfaceTexture::Wrap::ClampToEdge;
+                scene.textures.push_back(std::move(t));
+            }
+            material.base_colour_texture = it->second;
+        }
+        index[k] = int(scene.materials.size());
+        scene.materials.push_back(std::move(material));
+    }
+    return index;
+}
+
+/// Pass 2: the parsed faces into meshes (welded per (v, vt, vn), polygons triangulated, normals
+/// checked or computed), each with its material.
+void build_meshes(const Parser& obj, const std::vector<int>& material_index, Scene& scene) {
     Welder welder(obj.positions.size());
+    const bool file_has_uvs = !obj.texcoords.empty();
     Triangulator triangulator;
     std::vector<std::uint16_t> tris;
     CornerReader corners(obj.corners);
@@ -570,19 +696,26 @@ Scene build_meshes(const Parser& obj) {
         if (shape.first_face == face_end) continue;
         Mesh mesh;
         mesh.name = shape.name;
+        mesh.material = shape.material >= 0 ? material_index[std::size_t(shape.material)] : -1;
         mesh.indices.reserve(3 * (corner_end - shape.first_corner - 2 * (face_end - shape.first_face)));
         mesh.positions.reserve(std::min(obj.positions.size(), corner_end - shape.first_corner)); // a guess
         mesh.normals.reserve(mesh.positions.capacity());
         welder.next_mesh();
-        bool has_normals = true;
+        bool has_normals = true, has_uvs = false;
         const auto add = [&](const Corner& c) {
             const bool normal_ok = c.vn != kNone;
             has_normals = has_normals && normal_ok;
             const std::uint32_t fresh = std::uint32_t(mesh.positions.size());
-            const std::uint32_t id = welder.find_or_add(c.v, c.vn, fresh);
+            const std::uint32_t id = welder.find_or_add(c.v, c.vt, c.vn, fresh);
             if (id == fresh) {
                 mesh.positions.push_back(obj.positions[c.v]);
                 mesh.normals.push_back(normal_ok ? obj.normals[c.vn] : glm::vec3(0.0f));
+                // OBJ's v runs up from the image's bottom row, glTF's (and SurfaceTexture's) down from its top
+                if (file_has_uvs) {
+                    const glm::vec3 t = c.vt != kNone ? obj.texcoords[c.vt] : glm::vec3(0.0f, 1.0f, 0.0f);
+                    mesh.uvs.emplace_back(t.x, 1.0f - t.y);
+                    has_uvs = has_uvs || c.vt != kNone;
+                }
             }
             mesh.indices.push_back(id);
         };
@@ -613,6 +746,7 @@ Scene build_meshes(const Parser& obj) {
             }
         }
         if (mesh.indices.empty()) continue;
+        if (!has_uvs) mesh.uvs = {}; // a mesh without any vt has no uvs; within one that has, a corner without is (0, 0)
         if (!has_normals) {
             compute_smooth_normals(mesh, scene.report);
         } else {
@@ -632,24 +766,32 @@ Scene build_meshes(const Parser& obj) {
         }
         if (!mesh.indices.empty()) scene.meshes.push_back(std::move(mesh));
     }
-    return scene;
 }
 } // namespace
 
 Scene load_obj(const std::string& path, const ReadLimits& limits) {
+    const ReferencedFiles files(&posix_file_system(), std::filesystem::path(path).parent_path().string(), path, limits);
     std::optional<Parser> obj;
     {
         const std::vector<unsigned char> bytes = read_user_file(path, limits);
-        obj.emplace(std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()), path);
+        obj.emplace(std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()), path, &files);
         obj->run();
     } // the text is freed before the meshes are built: the peak holds one of them, not both
-    return build_meshes(*obj);
+    Scene scene;
+    const std::vector<int> materials = add_materials(*obj, &files, path, scene);
+    build_meshes(*obj, materials, scene);
+    return scene;
 }
 
-Scene parse_obj(std::string_view text, const std::string& path) {
-    Parser obj(text, path);
+Scene parse_obj(std::string_view text, const std::string& path, const ReferencedFiles* files) {
+    Parser obj(text, path, files);
     obj.run();
-    return build_meshes(obj);
+    Scene scene;
+    const std::vector<int> materials = add_materials(obj, files, path, scene);
+    build_meshes(obj, materials, scene);
+    return scene;
 }
+
+Scene parse_obj(std::string_view text, const std::string& path) { return parse_obj(text, path, nullptr); }
 
 } // namespace glance

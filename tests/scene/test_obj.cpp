@@ -193,10 +193,14 @@ TEST(ObjSyntax, ExtraVertexValuesAreAcceptedAndIgnored) {
 }
 
 TEST(ObjSyntax, StatementsGlanceDoesNotUseAreSkippedUnparsed) {
-    const glance::Scene s = parse("mtllib a b.mtl\nusemtl x\ns off\ns 1\nl 1 2 abc\np 1 nan\nvp 1e99 x\nvw 0 99999999999999999999\n"
-                                  "cstype bspline\ndeg 3\ncurv 0 1 1 2\nparm u 0 1\nend\nvx 1\nfo 1 2\n" +
+    // usemtl in a file without mtllib names no material (the render's own look); mtllib itself is
+    // read now (test_obj_materials.cpp).
+    const glance::Scene s = parse("usemtl x\ns off\ns 1\nl 1 2 abc\np 1 nan\nvp 1e99 x\nvw 0 99999999999999999999\n"
+                                  "cstype bspline\ndeg 3\ncurv 0 1 1 2\nparm u 0 1\nend\nvx 1\nfo 1 2\nmtllibx 1\nusemtlx\n" +
                                   std::string(kTriangle) + "f 1 2 3\n");
-    EXPECT_EQ(s.triangle_count(), 1u);
+    ASSERT_EQ(s.triangle_count(), 1u);
+    EXPECT_EQ(s.meshes[0].material, -1);
+    EXPECT_TRUE(s.materials.empty());
 }
 
 TEST(ObjSyntax, ObjectsAndGroupsStartMeshesNamedAsBefore) {

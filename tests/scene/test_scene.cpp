@@ -221,7 +221,7 @@ TEST(SceneRegression, FuzzFindingsAreErrorsNotCrashes) {
 
 TEST(Obj, StatementsGlanceDoesNotUseAreIgnored) {
     test::ScratchDir dir;
-    test::write_bytes(dir / "t.obj", "mtllib none.mtl\nvw 0 99999999999999999999 1\nvt 0 0\nv 0 0 0\nv 1 0 0\nv 0 1 0\n"
+    test::write_bytes(dir / "t.obj", "vw 0 99999999999999999999 1\nvt 0 0\nv 0 0 0\nv 1 0 0\nv 0 1 0\n"
                                      "usemtl x\ns 1\nl 1 2\nf 1/1 2/1 3/1\n");
     EXPECT_EQ(glance::load_scene(dir / "t.obj").triangle_count(), 1u);
 }
