@@ -34,7 +34,8 @@ pkg_check_modules(ZLIB REQUIRED IMPORTED_TARGET zlib)
 target_link_libraries(test_image PRIVATE PkgConfig::ZLIB) # an independent CRC-32 for the PNG writer's chunks
 glance_test(test_env env/test_env.cpp env/test_env_finite.cpp)
 target_link_libraries(test_env PRIVATE TBB::tbb) # one-thread arenas: the analysis is the same on any number
-glance_test(test_scene scene/test_scene.cpp scene/test_obj.cpp scene/test_gltf.cpp scene/test_obj_materials.cpp)
+glance_test(test_scene scene/test_scene.cpp scene/test_obj.cpp scene/test_gltf.cpp scene/test_obj_materials.cpp
+  scene/test_gltf_materials.cpp)
 target_link_libraries(test_scene PRIVATE PkgConfig::ZLIB) # PNG files of known bytes (scene/texture_support.h)
 glance_test(test_render render/test_render.cpp render/test_analytic_sphere.cpp)
 glance_test(test_cli LINK glance_cli cli/test_parse.cpp cli/test_bad_input.cpp cli/test_interrupt.cpp

@@ -1,18 +1,24 @@
 // glTF 2.0 (.gltf with external or embedded buffers, and binary .glb) through tinygltf.
 // Every triangle primitive of every mesh reached from the default scene is loaded with its node
-// transforms; a file without scenes loads each mesh once, untransformed. Textures are not
-// decoded (glance shades with its own materials), and image files are never opened.
+// transforms; a file without scenes loads each mesh once, untransformed (and has no cameras).
+// Each primitive keeps its material index (every material is copied, indices kept), TEXCOORD_n
+// (n: its base colour texture's texCoord) and COLOR_0; perspective cameras are placed by their
+// nodes. Only the base colour textures of the materials a loaded primitive uses are decoded, each
+// image once, by glance's own decoders (texture.cpp); other images are never opened.
 //
 // Hostile files (docs/RELIABILITY.md): before tinygltf sees the file, glance reads its JSON
 // itself and checks every offset, length, stride, count and index it will use (whole numbers in
 // [0, 2^53]), refuses required extensions it does not implement, and computes how many nodes
 // and triangles the node graph expands to, refusing it past the limits before anything is
 // expanded. tinygltf reaches files only through callbacks that apply glance's file-access
-// policy (glance/file_access.h) with each buffer's declared byteLength.
+// policy (glance/file_access.h) with each buffer's declared byteLength, and decodes no image;
+// glance reads image files through the same policy.
 #include "glance/error.h"
 #include "glance/file_access.h"
 #include "glance/scene.h"
+#include "glance/fresnel.h"
 #include "io/checked.h"
+#include "scene/texture.h"
 
 #include <nlohmann/json.hpp>
 #include <tiny_gltf.h>
@@ -26,8 +32,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <cstdio>
 #include <filesystem>
+#include <initializer_list>
 #include <map>
+#include <numbers>
 
 namespace glance {
 
@@ -35,13 +44,21 @@ namespace {
 
 using json = nlohmann::json;
 
-bool skip_image(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int, void*) {
+// tinygltf's image callback decodes nothing: glance decodes only the images a used material
+// names, itself (texture.cpp). It keeps the bytes tinygltf decoded from a data: URI (an image
+// with neither a bufferView nor a file URI), which tinygltf would otherwise drop; a bufferView's
+// bytes are taken from the buffer later, after glance checked the view's range.
+using EmbeddedImages = std::map<int, std::vector<unsigned char>>;
+bool keep_data_uri_image(tinygltf::Image* image, const int index, std::string*, std::string*, int, int,
+                         const unsigned char* bytes, int size, void* user) {
+    if (image->bufferView < 0 && image->uri.empty() && bytes && size > 0)
+        (*static_cast<EmbeddedImages*>(user))[index].assign(bytes, bytes + size);
     return true;
 }
 
-// Required extensions glance implements: none yet (each changes what the file means, so a file
-// that requires one is refused rather than drawn wrong).
-constexpr const char* kSupportedRequiredExtensions[] = {""};
+// Required extensions glance implements (each changes what the file means, so a file that
+// requires another one is refused rather than drawn wrong).
+constexpr const char* kSupportedRequiredExtensions[] = {"KHR_materials_ior"};
 
 // Percent-decoding exactly as tinygltf 2.7 applies it to URIs before opening them (its
 // dlib::urldecode, '+' as a space included), so that glance's callbacks recognise the names.
@@ -146,13 +163,44 @@ class JsonCheck {
         each(root, "meshes", [&](const json& m, const std::string& where) {
             each(m, "primitives", [&](const json& p, const std::string& pw) {
                 whole(p, "indices", where + "." + pw, kIndex);
+                whole(p, "material", where + "." + pw, kIndex);
                 whole(p, "mode", where + "." + pw, 6);
                 if (const auto at = p.find("attributes"); at != p.end() && at->is_object())
                     for (const auto& [key, value] : at->items()) whole_value(value, where + "." + pw + ".attributes", key, kIndex);
             });
         });
+        each(root, "materials", [&](const json& m, const std::string& where) {
+            // tinygltf reads a factor of the wrong type or length as its default, without a word.
+            const auto numbers = [&](const json& o, const char* key, std::size_t n) {
+                const auto it = o.find(key);
+                if (it == o.end()) return;
+                const bool ok = n == 1 ? it->is_number()
+                                       : it->is_array() && it->size() == n &&
+                                             std::all_of(it->begin(), it->end(), [](const json& v) { return v.is_number(); });
+                if (!ok) throw fail(where + ": " + key + (n == 1 ? " is not a number" : " is not an array of " + std::to_string(n) + " numbers"));
+            };
+            numbers(m, "alphaCutoff", 1);
+            const auto pbr = m.find("pbrMetallicRoughness");
+            if (pbr == m.end() || !pbr->is_object()) return;
+            numbers(*pbr, "baseColorFactor", 4);
+            numbers(*pbr, "metallicFactor", 1);
+            numbers(*pbr, "roughnessFactor", 1);
+            const auto tex = pbr->find("baseColorTexture");
+            if (tex == pbr->end() || !tex->is_object()) return;
+            whole(*tex, "index", where + ".baseColorTexture", kIndex);
+            whole(*tex, "texCoord", where + ".baseColorTexture", kIndex);
+        });
+        each(root, "textures", [&](const json& t, const std::string& where) {
+            whole(t, "source", where, kIndex);
+            whole(t, "sampler", where, kIndex);
+        });
+        each(root, "images", [&](const json& i, const std::string& where) { whole(i, "bufferView", where, kIndex); });
+        each(root, "samplers", [&](const json& t, const std::string& where) {
+            for (const char* key : {"magFilter", "minFilter", "wrapS", "wrapT"}) whole(t, key, where, 65535);
+        });
         each(root, "nodes", [&](const json& n, const std::string& where) {
             whole(n, "mesh", where, kIndex);
+            whole(n, "camera", where, kIndex);
             whole_array(n, "children", where, kIndex);
         });
         each(root, "scenes", [&](const json& s, const std::string& where) { whole_array(s, "nodes", where, kIndex); });
@@ -265,6 +313,46 @@ class Reader {
         return out;
     }
 
+    // A vertex attribute of 2 to 4 components, each a float or a normalized unsigned byte or
+    // short (glTF 2.0 §3.7.2.1, TEXCOORD_n and COLOR_n), as finite floats, one per vertex.
+    std::vector<glm::vec4> unit_attribute(int accessor_index, std::initializer_list<int> types, std::size_t vertices,
+                                          const std::string& what) const {
+        if (accessor_index < 0 || accessor_index >= int(model_.accessors.size()))
+            throw fail(what + " accessor " + std::to_string(accessor_index) + " does not exist");
+        const tinygltf::Accessor& a = model_.accessors[accessor_index];
+        if (std::find(types.begin(), types.end(), a.type) == types.end()) throw fail(what + " accessor has the wrong type");
+        const std::size_t n = a.type == TINYGLTF_TYPE_VEC2 ? 2 : a.type == TINYGLTF_TYPE_VEC3 ? 3 : 4;
+        const int ct = a.componentType;
+        const std::size_t size = ct == TINYGLTF_COMPONENT_TYPE_FLOAT            ? 4
+                                 : ct == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE  ? 1
+                                 : ct == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT ? 2
+                                                                                : 0;
+        if (size == 0 || (size < 4 && !a.normalized))
+            throw fail(what + " must be float, or normalized unsigned byte or unsigned short");
+        const View v = view(accessor_index, a.type, n * size, what.c_str());
+        if (v.count != vertices)
+            throw fail(what + " has " + std::to_string(v.count) + " elements for " + std::to_string(vertices) + " vertices");
+        std::vector<glm::vec4> out(v.count, glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
+        for (std::size_t i = 0; i < v.count; ++i) {
+            const unsigned char* p = v.base + i * v.stride;
+            for (std::size_t k = 0; k < n; ++k) {
+                float f;
+                if (size == 4) {
+                    std::memcpy(&f, p + 4 * k, 4);
+                } else if (size == 1) {
+                    f = float(p[k]) / 255.0f; // §3.11, "normalized": c / 255
+                } else {
+                    std::uint16_t u;
+                    std::memcpy(&u, p + 2 * k, 2);
+                    f = float(u) / 65535.0f;
+                }
+                if (!std::isfinite(f)) throw fail(what + " has a value that is not finite");
+                out[i][int(k)] = f;
+            }
+        }
+        return out;
+    }
+
     std::vector<std::uint32_t> indices(int accessor_index) const {
         if (accessor_index < 0 || accessor_index >= int(model_.accessors.size()))
             throw fail("indices accessor " + std::to_string(accessor_index) + " does not exist");
@@ -320,6 +408,25 @@ class Reader {
                     else if (k % 2 == 0) mesh.indices.insert(mesh.indices.end(), {idx[k - 2], idx[k - 1], idx[k]});
                     else mesh.indices.insert(mesh.indices.end(), {idx[k - 1], idx[k - 2], idx[k]});
                 }
+            }
+            if (prim.material >= int(model_.materials.size()))
+                throw fail("primitive refers to material " + std::to_string(prim.material) + ", which does not exist");
+            mesh.material = prim.material;
+            // The uv set the base colour texture reads (TextureInfo.texCoord, §5.22), else set 0.
+            const int set = prim.material >= 0 && model_.materials[prim.material].pbrMetallicRoughness.baseColorTexture.index >= 0
+                                ? model_.materials[prim.material].pbrMetallicRoughness.baseColorTexture.texCoord
+                                : 0;
+            const std::string uv_name = "TEXCOORD_" + std::to_string(set);
+            if (const auto uv = prim.attributes.find(uv_name); uv != prim.attributes.end()) {
+                const std::vector<glm::vec4> t = unit_attribute(uv->second, {TINYGLTF_TYPE_VEC2}, mesh.positions.size(), uv_name);
+                mesh.uvs.reserve(t.size());
+                for (const glm::vec4& c : t) mesh.uvs.emplace_back(c.x, c.y);
+            }
+            if (const auto c = prim.attributes.find("COLOR_0"); c != prim.attributes.end()) {
+                mesh.colours = unit_attribute(c->second, {TINYGLTF_TYPE_VEC3, TINYGLTF_TYPE_VEC4}, mesh.positions.size(), "COLOR_0");
+                for (const glm::vec4& k : mesh.colours)
+                    if (!(glm::all(glm::greaterThanEqual(k, glm::vec4(0.0f))) && glm::all(glm::lessThanEqual(k, glm::vec4(1.0f)))))
+                        throw fail("COLOR_0 has a value outside [0, 1]");
             }
             for (glm::vec3& p : mesh.positions) p = glm::vec3(xf * glm::vec4(p, 1.0f));
             const auto n_it = prim.attributes.find("NORMAL");
@@ -420,12 +527,195 @@ class Reader {
         }
         const glm::mat4 xf = parent * local;
         if (node.mesh >= 0) add_mesh(node.mesh, xf, scene);
+        if (node.camera >= 0) add_camera(node.camera, xf, node.name, scene);
         for (const int child : node.children) add_node(child, xf, scene, depth + 1);
+    }
+
+    // A camera where a node places it (glTF 2.0 §3.10.1: it looks along the node's −Z, with +Y
+    // up). Orthographic cameras, and those Camera::validate refuses (a yfov outside [0.01°, 179°],
+    // a scale that collapses the node's axes), are skipped and counted: a render frames the model
+    // itself without them.
+    void add_camera(int index, const glm::mat4& xf, const std::string& node_name, Scene& scene) const {
+        if (index >= int(model_.cameras.size()))
+            throw fail("node refers to camera " + std::to_string(index) + ", which does not exist");
+        const tinygltf::Camera& c = model_.cameras[index];
+        const tinygltf::PerspectiveCamera& p = c.perspective;
+        if (c.type != "perspective" || scene.cameras.size() >= kMaxCameras || !(p.aspectRatio >= 0.0) ||
+            !std::isfinite(p.aspectRatio)) {
+            ++scene.report.skipped_cameras;
+            return;
+        }
+        const glm::dmat4 m(xf);
+        const glm::dvec3 position(m[3]);
+        const glm::dvec3 forward = glm::normalize(glm::dvec3(m * glm::dvec4(0.0, 0.0, -1.0, 0.0)));
+        SceneCamera sc;
+        sc.name = !c.name.empty() ? c.name : !node_name.empty() ? node_name : "camera " + std::to_string(index);
+        sc.camera.position = glm::vec3(position);
+        // One unit ahead, or as far ahead as the camera is from the origin, so that the two
+        // points stay distinct in float wherever the camera is.
+        sc.camera.look_at = glm::vec3(position + forward * std::max(1.0, glm::length(position)));
+        sc.camera.up = glm::vec3(glm::dvec3(m * glm::dvec4(0.0, 1.0, 0.0, 0.0)));
+        sc.camera.fov_deg = float(p.yfov * (180.0 / std::numbers::pi));
+        if (p.aspectRatio > 0.0) sc.aspect = float(p.aspectRatio);
+        try {
+            sc.camera.validate();
+            if (sc.aspect && !(std::isfinite(*sc.aspect) && *sc.aspect > 0.0f)) throw Error("aspect", "out of range");
+        } catch (const Error&) {
+            ++scene.report.skipped_cameras;
+            return;
+        }
+        scene.cameras.push_back(std::move(sc));
+    }
+
+    // Material i as the file states it (glTF 2.0 §3.9.2 metallic-roughness, §5.19 alphaMode and
+    // alphaCutoff; KHR_materials_ior). Factors outside their ranges are errors.
+    SurfaceMaterial material(int i) const {
+        const tinygltf::Material& g = model_.materials[std::size_t(i)];
+        const std::string where = "materials[" + std::to_string(i) + "]";
+        const auto value = [](double v) {
+            char buf[32];
+            std::snprintf(buf, sizeof buf, "%g", v);
+            return std::string(buf);
+        };
+        const auto unit = [&](double v, const char* key) {
+            if (!(v >= 0.0 && v <= 1.0)) throw fail(where + ": " + key + " " + value(v) + " is outside [0, 1]");
+            return float(v);
+        };
+        const tinygltf::PbrMetallicRoughness& pbr = g.pbrMetallicRoughness;
+        SurfaceMaterial m;
+        m.name = g.name;
+        m.gltf = true;
+        if (pbr.baseColorFactor.size() != 4) throw fail(where + ": baseColorFactor does not have 4 values");
+        m.base_colour = {unit(pbr.baseColorFactor[0], "baseColorFactor"), unit(pbr.baseColorFactor[1], "baseColorFactor"),
+                         unit(pbr.baseColorFactor[2], "baseColorFactor")};
+        const float alpha = unit(pbr.baseColorFactor[3], "baseColorFactor");
+        if (g.alphaMode == "BLEND" || g.alphaMode == "MASK") {
+            m.opacity = alpha;
+        } else if (!g.alphaMode.empty() && g.alphaMode != "OPAQUE") {
+            throw fail(where + ": alphaMode '" + printable(g.alphaMode.substr(0, 40)) + "' is not OPAQUE, MASK or BLEND");
+        }
+        if (g.alphaMode == "MASK") {
+            if (!(g.alphaCutoff >= 0.0) || !std::isfinite(g.alphaCutoff))
+                throw fail(where + ": alphaCutoff " + value(g.alphaCutoff) + " is not a finite number >= 0");
+            m.alpha_cutoff = float(g.alphaCutoff);
+        }
+        m.metallic = unit(pbr.metallicFactor, "metallicFactor");
+        m.roughness = unit(pbr.roughnessFactor, "roughnessFactor");
+        m.ior = 1.5f; // glTF 2.0 §3.9.2's dielectric (F0 = 0.04)
+        if (const auto ext = g.extensions.find("KHR_materials_ior"); ext != g.extensions.end() && ext->second.Has("ior")) {
+            const tinygltf::Value& v = ext->second.Get("ior");
+            // The extension's schema: 0 (its F0 = 1 case), or at least 1
+            const double ior = v.IsNumber() ? v.GetNumberAsDouble() : -1.0;
+            if (!(ior == 0.0 || (ior >= 1.0 && ior <= fresnel::kMaxEta)))
+                throw fail(where + ": KHR_materials_ior's ior " + (v.IsNumber() ? value(ior) : std::string("(not a number)")) +
+                           " is not 0 or in [1, 1000]");
+            m.ior = float(ior);
+        }
+        return m;
+    }
+
+    // The base colour textures of the materials the meshes use, each glTF texture made once and
+    // each image decoded once (a second texture of the same image copies its texels).
+    void add_textures(Scene& scene, const EmbeddedImages& embedded, const ReferencedFiles* files) const {
+        std::vector<char> used(scene.materials.size(), 0);
+        for (const Mesh& mesh : scene.meshes)
+            if (mesh.material >= 0) used[std::size_t(mesh.material)] = 1;
+        std::map<int, int> by_texture, by_image; // glTF texture or image -> index in scene.textures
+        detail::TextureBudget budget(path_);
+        for (std::size_t i = 0; i < used.size(); ++i) {
+            const int t = model_.materials[i].pbrMetallicRoughness.baseColorTexture.index;
+            if (!used[i] || t < 0) continue;
+            if (t >= int(model_.textures.size()))
+                throw fail("materials[" + std::to_string(i) + "]: baseColorTexture refers to texture " + std::to_string(t) +
+                           ", which does not exist");
+            const auto [it, fresh] = by_texture.emplace(t, int(scene.textures.size()));
+            if (fresh) scene.textures.push_back(texture(t, scene, by_image, budget, embedded, files));
+            scene.materials[i].base_colour_texture = it->second;
+        }
     }
 
     Error fail(const std::string& why) const { return Error(path_ + ": invalid glTF: " + why); }
 
   private:
+    static constexpr std::size_t kMaxCameras = 4096; // more are skipped and counted
+
+    // glTF texture t: its image (decoded, or copied from an earlier texture of the same image)
+    // with its sampler's wrap modes and magnification filter (§5.26; the default sampler repeats).
+    SurfaceTexture texture(int t, const Scene& scene, std::map<int, int>& by_image, detail::TextureBudget& budget,
+                           const EmbeddedImages& embedded, const ReferencedFiles* files) const {
+        const tinygltf::Texture& gt = model_.textures[std::size_t(t)];
+        const std::string where = "textures[" + std::to_string(t) + "]";
+        const int source = gt.source;
+        if (source < 0 || source >= int(model_.images.size()))
+            throw fail(where + ": source " + std::to_string(source) +
+                       " is not an image of the file (glance reads PNG and JPEG sources, not those of extensions)");
+        SurfaceTexture out;
+        if (const auto it = by_image.find(source); it != by_image.end()) {
+            out = scene.textures[std::size_t(it->second)];
+        } else {
+            by_image.emplace(source, int(scene.textures.size()));
+            std::string name = "image " + std::to_string(source), what = path_ + ": image " + std::to_string(source);
+            const std::vector<unsigned char> bytes = image_bytes(source, embedded, files, name, what);
+            out = budget.decode(bytes, what, name);
+        }
+        if (gt.sampler >= 0) {
+            if (gt.sampler >= int(model_.samplers.size()))
+                throw fail(where + ": sampler " + std::to_string(gt.sampler) + " does not exist");
+            const tinygltf::Sampler& s = model_.samplers[std::size_t(gt.sampler)];
+            const std::string sw = "samplers[" + std::to_string(gt.sampler) + "]";
+            out.wrap_s = wrap(s.wrapS, sw + ": wrapS");
+            out.wrap_t = wrap(s.wrapT, sw + ": wrapT");
+            if (s.magFilter != -1 && s.magFilter != 9728 && s.magFilter != 9729)
+                throw fail(sw + ": magFilter " + std::to_string(s.magFilter) + " is not 9728 (NEAREST) or 9729 (LINEAR)");
+            out.nearest = s.magFilter == 9728;
+        } else {
+            out.wrap_s = out.wrap_t = SurfaceTexture::Wrap::Repeat;
+            out.nearest = false;
+        }
+        return out;
+    }
+
+    SurfaceTexture::Wrap wrap(int mode, const std::string& where) const {
+        switch (mode) {
+        case 33071: return SurfaceTexture::Wrap::ClampToEdge;
+        case 33648: return SurfaceTexture::Wrap::MirroredRepeat;
+        case 10497: return SurfaceTexture::Wrap::Repeat;
+        default:
+            throw fail(where + " " + std::to_string(mode) + " is not 33071 (CLAMP_TO_EDGE), 33648 (MIRRORED_REPEAT) or 10497 (REPEAT)");
+        }
+    }
+
+    // The bytes of image i: a range of a buffer (checked), a file beside the model (through the
+    // policy; the input limit is its only size limit, as glTF declares no image sizes), or the
+    // bytes of its data: URI. name: the texture's name; what: the image in messages.
+    std::vector<unsigned char> image_bytes(int i, const EmbeddedImages& embedded, const ReferencedFiles* files,
+                                           std::string& name, std::string& what) const {
+        const tinygltf::Image& im = model_.images[std::size_t(i)];
+        const std::string where = "images[" + std::to_string(i) + "]";
+        if (im.bufferView >= 0) {
+            if (im.bufferView >= int(model_.bufferViews.size()))
+                throw fail(where + ": bufferView " + std::to_string(im.bufferView) + " does not exist");
+            const tinygltf::BufferView& bv = model_.bufferViews[std::size_t(im.bufferView)];
+            if (bv.buffer < 0 || bv.buffer >= int(model_.buffers.size())) throw fail(where + ": its bufferView refers to a missing buffer");
+            const std::vector<unsigned char>& data = model_.buffers[std::size_t(bv.buffer)].data;
+            if (!checked::span_fits(bv.byteOffset, 1, 0, bv.byteLength, data.size()))
+                throw fail(where + ": its bufferView lies outside its buffer");
+            const auto first = data.begin() + std::ptrdiff_t(bv.byteOffset);
+            return {first, first + std::ptrdiff_t(bv.byteLength)};
+        }
+        if (!im.uri.empty()) {
+            name = im.uri;
+            what += " '" + printable(im.uri.substr(0, 200)) + "'";
+            if (!files)
+                throw Error(path_ + ": image '" + printable(im.uri.substr(0, 200)) +
+                            "' is a file, and a model read from memory or standard input has no folder to read it from; embed it");
+            return files->read(tinygltf_urldecode(im.uri), std::nullopt, "image " + std::to_string(i));
+        }
+        const auto it = embedded.find(i);
+        if (it == embedded.end()) throw fail(where + " has no data");
+        return it->second;
+    }
+
     const std::string& path_;
     const tinygltf::Model& model_;
 };
@@ -449,7 +739,8 @@ Scene parse_gltf(const std::vector<unsigned char>& bytes, const std::string& pat
 
     tinygltf::Model model;
     tinygltf::TinyGLTF loader;
-    loader.SetImageLoader(skip_image, nullptr);
+    EmbeddedImages embedded;
+    loader.SetImageLoader(keep_data_uri_image, &embedded);
     Fetch fetch;
     fetch.refs = files;
     fetch.model = path;
@@ -464,6 +755,7 @@ Scene parse_gltf(const std::vector<unsigned char>& bytes, const std::string& pat
 
     Scene scene;
     const Reader reader(path, model);
+    for (int i = 0; i < int(model.materials.size()); ++i) scene.materials.push_back(reader.material(i)); // indices kept
     std::vector<int> roots;
     if (!model.scenes.empty()) {
         const int s = model.defaultScene >= 0 && model.defaultScene < int(model.scenes.size()) ? model.defaultScene : 0;
@@ -480,6 +772,7 @@ Scene parse_gltf(const std::vector<unsigned char>& bytes, const std::string& pat
         check_memory_for_counts(total.triangles, total.vertices, path);
         for (int m = 0; m < int(model.meshes.size()); ++m) reader.add_mesh(m, glm::mat4(1.0f), scene);
     }
+    reader.add_textures(scene, embedded, files);
     return scene;
 }
 
