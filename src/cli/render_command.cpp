@@ -418,6 +418,75 @@ bool is_model(const std::string& path) {
     return ext == ".obj" || ext == ".gltf" || ext == ".glb";
 }
 
+// What the model file gives its surfaces (docs/MATERIALS.md): materials, textures, cameras.
+const char* wrap_name(SurfaceTexture::Wrap w) {
+    switch (w) {
+    case SurfaceTexture::Wrap::ClampToEdge: return "clamp";
+    case SurfaceTexture::Wrap::MirroredRepeat: return "mirrored";
+    case SurfaceTexture::Wrap::Repeat: break;
+    }
+    return "repeat";
+}
+template <class T, class Fn> std::string json_list(const std::vector<T>& items, Fn&& item) {
+    if (items.empty()) return "[]";
+    std::string out = "[";
+    for (std::size_t i = 0; i < items.size(); ++i) out += (i ? ",\n    " : "\n    ") + item(items[i]);
+    return out + "\n  ]";
+}
+std::string optional_json(const std::optional<float>& v) { return v ? json_number(*v, 6) : "null"; }
+
+std::string materials_json(const Scene& scene) {
+    return json_list(scene.materials, [](const SurfaceMaterial& m) {
+        return fmt::format("{{\"name\": {}, \"format\": \"{}\", \"base_colour\": {}, \"opacity\": {}, \"alpha_cutoff\": {}, "
+                           "\"specular\": {}, \"shininess\": {}, \"metallic\": {}, \"roughness\": {}, \"ior\": {}, \"texture\": {}}}",
+                           json_string(m.name), m.gltf ? "gltf" : "obj", json_vec(m.base_colour), json_number(m.opacity, 6),
+                           optional_json(m.alpha_cutoff), m.specular ? json_vec(*m.specular) : "null", optional_json(m.shininess),
+                           json_number(m.metallic, 6), json_number(m.roughness, 6), optional_json(m.ior),
+                           m.base_colour_texture >= 0 ? std::to_string(m.base_colour_texture) : "null");
+    });
+}
+std::string textures_json(const Scene& scene) {
+    return json_list(scene.textures, [](const SurfaceTexture& t) {
+        return fmt::format("{{\"name\": {}, \"width\": {}, \"height\": {}, \"wrap_s\": \"{}\", \"wrap_t\": \"{}\", \"filter\": \"{}\"}}",
+                           json_string(t.name), t.width, t.height, wrap_name(t.wrap_s), wrap_name(t.wrap_t),
+                           t.nearest ? "nearest" : "linear");
+    });
+}
+std::string cameras_json(const Scene& scene) {
+    return json_list(scene.cameras, [](const SceneCamera& c) {
+        return fmt::format("{{\"name\": {}, \"position\": {}, \"look_at\": {}, \"up\": {}, \"yfov_deg\": {}, \"aspect\": {}}}",
+                           json_string(c.name), json_vec(c.camera.position), json_vec(c.camera.look_at), json_vec(c.camera.up),
+                           json_number(c.camera.fov_deg, 6), optional_json(c.aspect));
+    });
+}
+void print_surfaces(const Scene& scene) {
+    for (std::size_t i = 0; i < scene.materials.size(); ++i) {
+        const SurfaceMaterial& m = scene.materials[i];
+        std::string line = fmt::format("  material {} '{}': base colour {}, opacity {:.4g}", i, printable(m.name),
+                                       json_vec(m.base_colour), m.opacity);
+        if (m.alpha_cutoff) line += fmt::format(" (cutoff {:.4g})", *m.alpha_cutoff);
+        if (m.gltf) line += fmt::format(", metallic {:.4g}, roughness {:.4g}", m.metallic, m.roughness);
+        if (m.specular) line += fmt::format(", specular {}", json_vec(*m.specular));
+        if (m.shininess) line += fmt::format(", shininess {:.4g}", *m.shininess);
+        if (m.ior) line += fmt::format(", ior {:.4g}", *m.ior);
+        line += m.base_colour_texture >= 0 ? fmt::format(", texture {}", m.base_colour_texture) : std::string(", no texture");
+        fmt::print("{}\n", line);
+    }
+    for (std::size_t i = 0; i < scene.textures.size(); ++i) {
+        const SurfaceTexture& t = scene.textures[i];
+        fmt::print("  texture {} '{}': {}x{}, wrap {}/{}, {}\n", i, printable(t.name), t.width, t.height, wrap_name(t.wrap_s),
+                   wrap_name(t.wrap_t), t.nearest ? "nearest" : "linear");
+    }
+    for (std::size_t i = 0; i < scene.cameras.size(); ++i) {
+        const SceneCamera& c = scene.cameras[i];
+        fmt::print("  camera {} '{}': position {}, look-at {}, yfov {:.4g} degrees{}\n", i, printable(c.name),
+                   json_vec(c.camera.position), json_vec(c.camera.look_at), c.camera.fov_deg,
+                   c.aspect ? fmt::format(", aspect {:.4g}", *c.aspect) : std::string());
+    }
+    if (scene.report.skipped_cameras > 0)
+        fmt::print("  skipped {} cameras (orthographic, or unusable)\n", scene.report.skipped_cameras);
+}
+
 int info_command(const std::string& path, bool json) {
     if (!is_model(path)) {
         const Environment env = load_environment(path);
@@ -448,13 +517,16 @@ int info_command(const std::string& path, bool json) {
     const Bounds b = scene.bounds();
     if (json) {
         fmt::print("{{\n  \"file\": {},\n  \"meshes\": {},\n  \"spheres\": {},\n  \"triangles\": {},\n  \"vertices\": {},\n"
-                   "  \"bounds_min\": {},\n  \"bounds_max\": {},\n  \"degenerate_triangles\": {},\n  \"repaired_normals\": {}\n}}\n",
+                   "  \"bounds_min\": {},\n  \"bounds_max\": {},\n  \"degenerate_triangles\": {},\n  \"repaired_normals\": {},\n"
+                   "  \"materials\": {},\n  \"textures\": {},\n  \"cameras\": {},\n  \"skipped_cameras\": {}\n}}\n",
                    json_string(path), scene.meshes.size(), scene.spheres.size(), scene.triangle_count(), vertices, json_vec(b.lo),
-                   json_vec(b.hi), scene.report.degenerate_triangles, scene.report.repaired_normals);
+                   json_vec(b.hi), scene.report.degenerate_triangles, scene.report.repaired_normals, materials_json(scene),
+                   textures_json(scene), cameras_json(scene), scene.report.skipped_cameras);
     } else {
         fmt::print("{}: {} meshes, {} spheres, {} triangles, {} vertices\n  bounds {} .. {}\n  skipped {} degenerate triangles\n",
                    printable(path), scene.meshes.size(), scene.spheres.size(), scene.triangle_count(), vertices, json_vec(b.lo),
                    json_vec(b.hi), scene.report.degenerate_triangles);
+        print_surfaces(scene);
     }
     return 0;
 }
