@@ -1,6 +1,6 @@
 // glTF materials, textures, vertex attributes and cameras, from files built in memory: factors
 // and KHR_materials_ior per primitive, baseColorTexture with its sampler decoded from sRGB,
-// TEXCOORD_n and normalized COLOR_0, cameras placed by their nodes.
+// TEXCOORD_n and normalized COLOR_0, cameras placed by their nodes, and the example model.
 #include "support.h"
 #include "texture_support.h"
 
@@ -321,4 +321,52 @@ TEST(GltfCameras, OrthographicAndUnusableCamerasAreSkippedNotFatal) {
     EXPECT_EQ(s.report.skipped_cameras, 3);
     g["nodes"][1]["camera"] = 7;
     EXPECT_NE(error_of(g).find("node refers to camera 7, which does not exist"), std::string::npos);
+}
+
+TEST(GltfExample, TheBlenderStyleModelLoadsWithItsMaterialsTextureAndCamera) {
+    const glance::Scene s = glance::load_scene(std::string(GLANCE_TEST_DIR) + "/../examples/models/blender-style.gltf");
+    ASSERT_EQ(s.meshes.size(), 2u);
+    ASSERT_EQ(s.materials.size(), 2u);
+    EXPECT_EQ(s.materials[0].name, "Blue");
+    EXPECT_EQ(s.materials[0].metallic, 0.0f);
+    EXPECT_EQ(s.materials[0].roughness, 0.5f);
+    EXPECT_EQ(s.materials[0].ior, 1.45f);
+    EXPECT_EQ(s.materials[1].name, "Checker");
+    ASSERT_EQ(s.textures.size(), 1u);
+    EXPECT_EQ(s.materials[1].base_colour_texture, 0);
+    EXPECT_EQ(s.textures[0].name, "checker.png");
+    EXPECT_EQ(s.textures[0].width, 64);
+    EXPECT_EQ(s.textures[0].height, 64);
+    for (const glance::Mesh& m : s.meshes) EXPECT_EQ(m.uvs.size(), m.positions.size()) << m.name;
+    ASSERT_EQ(s.cameras.size(), 1u);
+    EXPECT_EQ(s.cameras[0].name, "Camera");
+    EXPECT_NEAR(*s.cameras[0].aspect, 1.7778f, 1e-4f);
+    // Blender's default camera looks at the origin, where the models stand.
+    const glance::Camera& c = s.cameras[0].camera;
+    const glm::vec3 forward = glm::normalize(c.look_at - c.position), to_origin = glm::normalize(-c.position);
+    EXPECT_GT(glm::dot(forward, to_origin), 0.99f);
+    EXPECT_NO_THROW(glance::check_camera_placement(c, s.bounds()));
+}
+
+TEST(GltfExample, InfoListsMaterialsTexturesAndCameras) {
+    const std::string model = std::string(GLANCE_TEST_DIR) + "/../examples/models/blender-style.gltf";
+    const test::RunResult text = test::run_glance("info '" + model + "'");
+    ASSERT_EQ(text.status, 0) << text.err;
+    EXPECT_NE(text.out.find("material 0 'Blue'"), std::string::npos) << text.out;
+    EXPECT_NE(text.out.find("ior 1.45"), std::string::npos) << text.out;
+    EXPECT_NE(text.out.find("texture 0 'checker.png': 64x64"), std::string::npos) << text.out;
+    EXPECT_NE(text.out.find("camera 0 'Camera'"), std::string::npos) << text.out;
+    const test::RunResult j = test::run_glance("info --json '" + model + "'");
+    ASSERT_EQ(j.status, 0) << j.err;
+    const json info = json::parse(j.out);
+    ASSERT_EQ(info["materials"].size(), 2u);
+    EXPECT_EQ(info["materials"][0]["name"], "Blue");
+    EXPECT_NEAR(info["materials"][0]["ior"].get<double>(), 1.45, 1e-6);
+    EXPECT_TRUE(info["materials"][0]["texture"].is_null());
+    EXPECT_EQ(info["materials"][1]["texture"], 0);
+    EXPECT_EQ(info["textures"][0]["width"], 64);
+    EXPECT_EQ(info["textures"][0]["wrap_s"], "repeat");
+    EXPECT_EQ(info["cameras"][0]["name"], "Camera");
+    EXPECT_NEAR(info["cameras"][0]["aspect"].get<double>(), 1.7778, 1e-4);
+    EXPECT_EQ(info["skipped_cameras"], 0);
 }
