@@ -704,6 +704,8 @@ class Reader {
             return {first, first + std::ptrdiff_t(bv.byteLength)};
         }
         if (!im.uri.empty()) {
+            if (is_data_uri(im.uri)) // tinygltf decodes the data: URIs of PNG, JPEG, BMP and GIF only
+                throw fail(where + ": a data: URI of a media type other than image/png or image/jpeg");
             name = im.uri;
             what += " '" + printable(im.uri.substr(0, 200)) + "'";
             if (!files)

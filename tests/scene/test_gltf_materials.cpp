@@ -188,6 +188,11 @@ TEST(GltfTextures, BaseColorTextureIsDecodedFromSrgbWithItsSampler) {
     g["samplers"][0]["wrapS"] = 10497;
     g["samplers"][0]["magFilter"] = 9984;
     EXPECT_NE(error_of(g).find("magFilter 9984 is not 9728"), std::string::npos);
+    g["samplers"][0]["magFilter"] = 9729;
+    g["images"] = json::array({json{{"uri", "data:image/webp;base64,AAAA"}}});
+    EXPECT_NE(error_of(g).find("images[0]: a data: URI of a media type other than image/png or image/jpeg"), std::string::npos);
+    g["images"] = json::array({json{{"uri", "data:image/gif;base64,R0lGODlhAQABAAAAACw="}}});
+    EXPECT_NE(error_of(g).find("m.gltf: image 0: not a PNG or JPEG image"), std::string::npos) << error_of(g);
 }
 
 TEST(GltfTextures, ImagesFromABufferViewAndFromFilesThroughThePolicy) {
