@@ -1,14 +1,18 @@
 // libFuzzer harness: glTF 2.0, as JSON (.gltf) or binary (.glb) by the first bytes, loaded with
 // the file-access policy over a simulated folder (glance::MemoryFileSystem): the model's folder
 // /m holds good and bad buffers, links that stay inside and links that leave, a FIFO, a device
-// and a folder; /secret lies outside. The input may end with "\n#file\n" and the bytes of
-// /m/f.bin, so buffer contents are fuzzed too.
+// and a folder, a valid PNG (t.png, sub/t.png) and a corrupt one (a.png) for images; /secret lies
+// outside. The input may end with "\n#file\n" and the bytes of /m/f.bin, so buffer (or image)
+// contents are fuzzed too. Materials, textures, samplers, vertex attributes and cameras are read.
 //
 // Traps (crashes the fuzzer reports): any read of a file outside /m, a secret byte in an error
-// message, or a loaded mesh with an index past its vertices or normals missing.
+// message, a loaded mesh with an index past its vertices, normals missing, uvs or colours of the
+// wrong size, a material or texture index out of range, or a kept camera Camera::validate refuses.
 #include <glance/error.h>
 #include <glance/file_access.h>
 #include <glance/scene.h>
+
+#include "tiny_png.h"
 
 #include <cstddef>
 #include <cstdint>
@@ -31,6 +35,9 @@ const glance::MemoryFileSystem& folder() {
         f.add_file("/m/tri.bin", bin);
         f.add_file("/m/sub/tri.bin", bin);
         f.add_file("/m/a.png", {0x89, 'P', 'N', 'G'});
+        f.add_file("/m/t.png", {std::begin(kPng), std::end(kPng)});
+        f.add_file("/m/sub/t.png", {std::begin(kPng), std::end(kPng)});
+        f.add_link("/m/out.png", "/secret");
         f.add_file("/secret", {'S', 'E', 'C', 'R', 'E', 'T'});
         f.add_link("/m/in.bin", "sub/tri.bin");
         f.add_link("/m/out.bin", "/secret");
@@ -60,9 +67,24 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const glance::ReferencedFiles refs(&fs, "/m", "fuzz.gltf");
     try {
         const glance::Scene s = glance::parse_gltf(bytes, "fuzz.gltf", binary, &refs, glance::GltfLimits{1 << 16});
-        for (const glance::Mesh& m : s.meshes)
+        for (const glance::Mesh& m : s.meshes) {
             for (std::uint32_t i : m.indices)
                 if (i >= m.positions.size() || m.normals.size() != m.positions.size()) __builtin_trap();
+            if (!m.uvs.empty() && m.uvs.size() != m.positions.size()) __builtin_trap();
+            if (!m.colours.empty() && m.colours.size() != m.positions.size()) __builtin_trap();
+            if (m.material < -1 || m.material >= int(s.materials.size())) __builtin_trap();
+        }
+        for (const glance::SurfaceMaterial& mat : s.materials)
+            if (mat.base_colour_texture < -1 || mat.base_colour_texture >= int(s.textures.size())) __builtin_trap();
+        for (const glance::SurfaceTexture& t : s.textures)
+            if (t.texels.size() != std::size_t(t.width) * std::size_t(t.height) || t.texels.empty()) __builtin_trap();
+        for (const glance::SceneCamera& c : s.cameras) {
+            try {
+                c.camera.validate();
+            } catch (const glance::Error&) {
+                __builtin_trap();
+            }
+        }
     } catch (const glance::Error& e) {
         // The secret may reach a message only if the input itself holds it (a data: URI echoed).
         if (std::strstr(e.what(), "SECRET") && in.find("SECRET") == std::string_view::npos) __builtin_trap();
