@@ -34,7 +34,9 @@ pkg_check_modules(ZLIB REQUIRED IMPORTED_TARGET zlib)
 target_link_libraries(test_image PRIVATE PkgConfig::ZLIB) # an independent CRC-32 for the PNG writer's chunks
 glance_test(test_env env/test_env.cpp env/test_env_finite.cpp)
 target_link_libraries(test_env PRIVATE TBB::tbb) # one-thread arenas: the analysis is the same on any number
-glance_test(test_scene scene/test_scene.cpp scene/test_obj.cpp scene/test_gltf.cpp)
+glance_test(test_scene scene/test_scene.cpp scene/test_obj.cpp scene/test_gltf.cpp scene/test_obj_materials.cpp
+  scene/test_gltf_materials.cpp)
+target_link_libraries(test_scene PRIVATE PkgConfig::ZLIB) # PNG files of known bytes (scene/texture_support.h)
 glance_test(test_render render/test_render.cpp render/test_analytic_sphere.cpp render/test_polarizer.cpp
             render/test_layers.cpp)
 glance_test(test_surface LINK glance_internal render/test_surface_materials.cpp) # surface.h is internal
