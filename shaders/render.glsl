@@ -106,19 +106,53 @@ float light_visibility(vec3 p, vec3 n) {
     return lit / 9.0;
 }
 
+// The file material of the pass (src/render/surface.h ResolvedSurface): what shade_inputs_at
+// reads, and whether its base colour varies per pixel (a texture or vertex colours).
+uniform int u_surface_varies, u_surface_gltf, u_keep_kd, u_keep_ks, u_keep_fresnel;
+uniform float u_metallic;
+uniform vec3 u_f0_dielectric;
+uniform float u_alpha_cutoff;   ///< < 0: none (alphaMode BLEND or OPAQUE)
+uniform float u_opacity;        ///< the material's opacity where it does not vary
+uniform int u_transparent;      ///< 1: colour premultiplied by opacity, as the CPU's shade_samples
+
+/// A glTF metal's Fresnel, Schlick's form on a per-channel F0 (surface.cpp's schlick_on).
+FresnelParams schlick_on(FresnelParams p, vec3 f0) {
+    p.model = FRESNEL_MODEL_SCHLICK;
+    p.surface.conductor = true;
+    p.surface.f0 = clamp(f0, vec3(0.0), vec3(1.0));
+    p.param = vec3(1.0);
+    return p;
+}
+
+/// The shading inputs of this pixel's surface from the G-buffer's base colour: src/render/
+/// surface.cpp's shade_inputs_at, line for line, where the material varies; else as uploaded.
+ShadingInputs surface_inputs(ShadingInputs inputs, vec4 base, out float opacity) {
+    opacity = u_opacity;
+    if (u_surface_varies == 0) return inputs;
+    opacity = base.a;
+    if (u_alpha_cutoff >= 0.0) opacity = base.a >= u_alpha_cutoff ? 1.0 : 0.0;
+    vec3 colour = clamp(base.rgb, vec3(0.0), vec3(1.0));
+    if (u_keep_kd == 0) inputs.kd = u_surface_gltf == 1 ? colour * (1.0 - u_metallic) : colour;
+    if (u_surface_gltf == 0) return inputs;
+    vec3 f0 = mix(u_f0_dielectric, colour, u_metallic);
+    if (u_keep_fresnel == 0 && u_metallic > 0.0) inputs.fresnel = schlick_on(inputs.fresnel, f0);
+    if (u_keep_ks == 0) inputs.ks = min(f0 * ((inputs.shininess + 8.0) / 8.0), vec3(1.0));
+    return inputs;
+}
+
 /// A sample that hit at p: normal the unnormalised normal there (interpolated, or p minus the
 /// sphere's centre), dir the primary ray. RGB the colour or the output variable, A coverage 1.
-vec4 surface_colour(vec3 normal, vec3 dir, vec3 p) {
+vec4 surface_colour(ShadingInputs inputs, vec3 normal, vec3 dir, vec3 p) {
     float len = length(normal);
     vec3 n = len > 0.0 ? normal / len : -dir;
     if (dot(n, dir) > 0.0) n = -n;
     vec3 v = -dir;
     float c = view_cosine(n, v);
-    if (GLANCE_AOV == 1) return vec4(reflectance(specialised(u_shading.fresnel), c), 1.0);
+    if (GLANCE_AOV == 1) return vec4(reflectance(specialised(inputs.fresnel), c), 1.0);
     if (GLANCE_AOV == 2) return vec4(abs(reflectance(u_schlick, c) - reflectance(u_exact, c)), 1.0);
     vec3 env_at_r = env_radiance(u_env, u_shading.map_cos, u_shading.map_sin, mirror_direction(n, v));
     if (GLANCE_POLARIZER == 1)
-        return vec4(shade_polarized(u_shading, n, v, env_at_r, light_visibility(p, n),
+        return vec4(shade_polarized(inputs, n, v, env_at_r, light_visibility(p, n),
                                     polarizer_axis(u_camera_u, u_camera_v, v, u_polarizer.x, u_polarizer.y)), 1.0);
-    return vec4(shade(u_shading, n, v, env_at_r, light_visibility(p, n)), 1.0);
+    return vec4(shade(inputs, n, v, env_at_r, light_visibility(p, n)), 1.0);
 }

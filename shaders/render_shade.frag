@@ -5,13 +5,19 @@
 // render.glsl.
 
 uniform sampler2D u_gbuffer_normal;   ///< xyz the normal (not normalised), w 1 where a surface is
-uniform sampler2D u_gbuffer_position; ///< xyz the world position
+uniform sampler2D u_gbuffer_position; ///< xyz the world position, w its material (Mesh::material + 1)
+uniform sampler2D u_gbuffer_base;     ///< the base colour and opacity a file material varies by
+uniform float u_material;             ///< the material this pass shades: other pixels are left
 
 layout(location = 0) out vec4 frag_colour;
 
 void main() {
     ivec2 at = ivec2(gl_FragCoord.xy);
+    vec4 p = texelFetch(u_gbuffer_position, at, 0);
+    if (p.w != u_material) discard;
     vec3 normal = texelFetch(u_gbuffer_normal, at, 0).xyz;
-    vec3 p = texelFetch(u_gbuffer_position, at, 0).xyz;
-    frag_colour = surface_colour(normal, camera_ray(), p);
+    float opacity;
+    ShadingInputs inputs = surface_inputs(u_shading, texelFetch(u_gbuffer_base, at, 0), opacity);
+    vec4 colour = surface_colour(inputs, normal, camera_ray(), p.xyz);
+    frag_colour = vec4(colour.rgb * (u_transparent == 1 ? opacity : 1.0), colour.a * opacity);
 }

@@ -6,6 +6,7 @@
 
 layout(location = 0) out vec4 g_normal;
 layout(location = 1) out vec4 g_position;
+layout(location = 2) out vec4 g_base;
 
 void main() {
     vec3 dir = camera_ray();
@@ -18,5 +19,6 @@ void main() {
     if (!(depth >= 0.0 && depth <= 1.0)) discard;
     gl_FragDepth = depth;
     g_normal = vec4(p - u_spheres[k].xyz, 1.0);
-    g_position = vec4(p, 1.0);
+    g_position = vec4(p, 0.0); // w: no file material, the render's own look
+    g_base = vec4(1.0);
 }

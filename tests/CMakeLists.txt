@@ -39,7 +39,7 @@ glance_test(test_scene scene/test_scene.cpp scene/test_obj.cpp scene/test_gltf.c
 target_link_libraries(test_scene PRIVATE PkgConfig::ZLIB) # PNG files of known bytes (scene/texture_support.h)
 glance_test(test_render render/test_render.cpp render/test_analytic_sphere.cpp render/test_polarizer.cpp
             render/test_layers.cpp)
-glance_test(test_surface LINK glance_internal render/test_surface_materials.cpp) # surface.h is internal
+glance_test(test_surface render/test_surface_materials.cpp)
 glance_test(test_cli LINK glance_cli cli/test_parse.cpp cli/test_bad_input.cpp cli/test_interrupt.cpp
   cli/test_fresnel_command.cpp cli/test_compare_plot.cpp cli/test_finite.cpp cli/test_aov.cpp cli/test_camera_choice.cpp)
 glance_test(test_materials fresnel/test_materials.cpp)

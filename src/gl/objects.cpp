@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <type_traits>
 
 namespace glance::gl_detail {
 
@@ -94,17 +95,25 @@ void Program::set(const std::string& name, const ShadingInputs& in) const {
 
 MeshBuffers::MeshBuffers(const Mesh& m) {
     glGenVertexArrays(1, &vao_);
-    glGenBuffers(2, vbo_);
+    glGenBuffers(4, vbo_);
     glGenBuffers(1, &ibo_);
     glBindVertexArray(vao_);
-    const auto attribute = [&](GLuint index, const std::vector<glm::vec3>& data) {
+    const auto attribute = [&](GLuint index, const auto& data) {
+        using T = typename std::decay_t<decltype(data)>::value_type;
         glBindBuffer(GL_ARRAY_BUFFER, vbo_[index]);
-        glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(data.size() * sizeof(glm::vec3)), data.data(), GL_STATIC_DRAW);
-        glVertexAttribPointer(index, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
+        glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(data.size() * sizeof(T)), data.data(), GL_STATIC_DRAW);
+        glVertexAttribPointer(index, GLint(T::length()), GL_FLOAT, GL_FALSE, sizeof(T), nullptr);
         glEnableVertexAttribArray(index);
     };
     attribute(0, m.positions);
     attribute(1, m.normals);
+    // Texture coordinates and vertex colours where the mesh has them; otherwise the constant
+    // values draw() sets: uv (0, 0) and white.
+    uvs_ = m.uvs.size() == m.positions.size();
+    colours_ = m.colours.size() == m.positions.size();
+    if (uvs_) attribute(2, m.uvs);
+    if (colours_) attribute(3, m.colours);
+    material_ = m.material;
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ibo_);
     glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(m.indices.size() * sizeof(std::uint32_t)), m.indices.data(), GL_STATIC_DRAW);
     glBindVertexArray(0);
@@ -113,12 +122,14 @@ MeshBuffers::MeshBuffers(const Mesh& m) {
 
 MeshBuffers::~MeshBuffers() {
     glDeleteVertexArrays(1, &vao_);
-    glDeleteBuffers(2, vbo_);
+    glDeleteBuffers(4, vbo_);
     glDeleteBuffers(1, &ibo_);
 }
 
 void MeshBuffers::draw() const {
     glBindVertexArray(vao_);
+    if (!uvs_) glVertexAttrib2f(2, 0.0f, 0.0f); // current values: not the VAO's state, set per draw
+    if (!colours_) glVertexAttrib4f(3, 1.0f, 1.0f, 1.0f, 1.0f);
     glDrawElements(GL_TRIANGLES, count_, GL_UNSIGNED_INT, nullptr);
 }
 

@@ -77,10 +77,14 @@ class MeshBuffers {
     MeshBuffers(const MeshBuffers&) = delete;
     MeshBuffers& operator=(const MeshBuffers&) = delete;
     void draw() const;
+    int material() const { return material_; } ///< Mesh::material
+    bool has_colours() const { return colours_; }
 
   private:
-    GLuint vao_ = 0, vbo_[2] = {0, 0}, ibo_ = 0;
+    GLuint vao_ = 0, vbo_[4] = {0, 0, 0, 0}, ibo_ = 0;
     GLsizei count_ = 0;
+    int material_ = -1;
+    bool uvs_ = false, colours_ = false;
 };
 
 /// (Re)defines level 0 of texture id on the active unit: nearest filtering, clamped, no mipmaps.

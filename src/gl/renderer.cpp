@@ -6,6 +6,7 @@
 
 #include "glance/angles.h"
 #include "glance/error.h"
+#include "glance/surface.h"
 #include "gl/context.h"
 #include "gl/objects.h"
 
@@ -174,8 +175,12 @@ struct GlRenderer::Impl {
     std::unique_ptr<Program> shadow_mesh, shadow_sphere;
     VertexArray empty_vao;
 
-    // What was uploaded.
+    // What was uploaded: the meshes, and what their file materials need (the materials, and the
+    // textures both as GL textures and, without their texels, for resolve_surfaces).
     std::vector<std::unique_ptr<MeshBuffers>> meshes;
+    Scene surfaces;
+    std::vector<std::unique_ptr<Texture>> surface_textures;
+    std::vector<int> drawn_materials; ///< Mesh::material + 1 of what is drawn, each once, ascending
     std::vector<Sphere> spheres;
     Bounds bounds;
     const Environment* env = nullptr;
@@ -191,7 +196,7 @@ struct GlRenderer::Impl {
     // The targets: the G-buffer (normal and hit flag, position, depth) the surfaces are drawn
     // into, and the sum the shading passes write (pass 0) or add to (later passes), which shares
     // the G-buffer's depth for their depth tests.
-    Texture gbuffer_normal, gbuffer_position, depth, sum_colour;
+    Texture gbuffer_normal, gbuffer_position, gbuffer_base, depth, sum_colour;
     Framebuffer gbuffer_fbo, sum_fbo;
     int width = 0, height = 0;
     int passes = 0;
@@ -221,14 +226,16 @@ struct GlRenderer::Impl {
         glActiveTexture(GL_TEXTURE2);
         define_texture(gbuffer_normal.id, w, h, GL_RGBA32F, GL_RGBA, GL_FLOAT, nullptr);
         define_texture(gbuffer_position.id, w, h, GL_RGBA32F, GL_RGBA, GL_FLOAT, nullptr);
+        define_texture(gbuffer_base.id, w, h, GL_RGBA32F, GL_RGBA, GL_FLOAT, nullptr);
         define_texture(depth.id, w, h, GL_DEPTH_COMPONENT32F, GL_DEPTH_COMPONENT, GL_FLOAT, nullptr);
         define_texture(sum_colour.id, w, h, GL_RGBA32F, GL_RGBA, GL_FLOAT, nullptr);
         glBindFramebuffer(GL_FRAMEBUFFER, gbuffer_fbo.id);
         glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, gbuffer_normal.id, 0);
         glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_TEXTURE_2D, gbuffer_position.id, 0);
+        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT2, GL_TEXTURE_2D, gbuffer_base.id, 0);
         glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, depth.id, 0);
-        const GLenum both[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
-        glDrawBuffers(2, both);
+        const GLenum all[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2};
+        glDrawBuffers(3, all);
         check_complete("G-buffer");
         glBindFramebuffer(GL_FRAMEBUFFER, sum_fbo.id);
         glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, sum_colour.id, 0);
@@ -288,8 +295,42 @@ GlRenderer::~GlRenderer() = default;
 void GlRenderer::set_scene(const Scene& scene) {
     Impl& r = *impl_;
     r.meshes.clear();
+    r.drawn_materials.clear();
+    const auto drawn = [&r](int id) {
+        if (std::find(r.drawn_materials.begin(), r.drawn_materials.end(), id) == r.drawn_materials.end()) r.drawn_materials.push_back(id);
+    };
     for (const Mesh& m : scene.meshes)
-        if (!m.indices.empty()) r.meshes.push_back(std::make_unique<MeshBuffers>(m));
+        if (!m.indices.empty()) {
+            r.meshes.push_back(std::make_unique<MeshBuffers>(m));
+            drawn(m.material >= 0 && std::size_t(m.material) < scene.materials.size() ? m.material + 1 : 0);
+        }
+    if (!scene.spheres.empty()) drawn(0);
+    std::sort(r.drawn_materials.begin(), r.drawn_materials.end());
+    // The file's materials and textures: texels to GL (linear RGBA, the sampler's modes, no
+    // mipmaps, as the CPU samples), the rest kept for resolve_surfaces.
+    r.surfaces = Scene{};
+    r.surfaces.materials = scene.materials;
+    r.surface_textures.clear();
+    glActiveTexture(GL_TEXTURE4);
+    for (const SurfaceTexture& t : scene.textures) {
+        SurfaceTexture meta = t;
+        meta.texels.clear();
+        r.surfaces.textures.push_back(meta);
+        auto& gl_texture = r.surface_textures.emplace_back(std::make_unique<Texture>());
+        if (t.width <= 0 || t.height <= 0 || t.texels.size() != std::size_t(t.width) * std::size_t(t.height)) continue;
+        if (t.width > r.max_texture || t.height > r.max_texture)
+            throw Error("OpenGL: texture '" + printable(t.name) + "' is larger than this OpenGL's " + std::to_string(r.max_texture) + " texels");
+        define_texture(gl_texture->id, t.width, t.height, GL_RGBA32F, GL_RGBA, GL_FLOAT, t.texels.data());
+        const auto wrap = [](SurfaceTexture::Wrap w) {
+            return GLint(w == SurfaceTexture::Wrap::ClampToEdge ? GL_CLAMP_TO_EDGE : w == SurfaceTexture::Wrap::MirroredRepeat ? GL_MIRRORED_REPEAT : GL_REPEAT);
+        };
+        const GLint filter = t.nearest ? GL_NEAREST : GL_LINEAR;
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, filter);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, filter);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, wrap(t.wrap_s));
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, wrap(t.wrap_t));
+    }
+    glActiveTexture(GL_TEXTURE0);
     r.spheres = scene.spheres;
     r.bounds = scene.bounds();
     r.shadow_valid = false;
@@ -344,8 +385,7 @@ void GlRenderer::render_pass(const ValidSettings& valid, int k) {
     const int background = s.look.aov != Aov::Shaded || r.transparent              ? 2
                            : film.background.kind == Background::Kind::Colour ? 1
                                                                               : 0;
-    const std::string defines = surface_defines(shading, s.look);
-    const Program& shade = r.variant(r.shades_by_defines, "render_fullscreen.vert", "render_shade.frag", defines);
+    const std::vector<ResolvedSurface> surfaces = resolve_surfaces(r.surfaces, s.look, shading);
     const Program& background_program = r.variant(r.backgrounds_by_defines, "render_fullscreen.vert", "render_background.frag",
                                                   "#define GLANCE_BACKGROUND " + std::to_string(background) + polarizer_define(s.look));
     const glm::vec2 jitter = sample_offsets(film.spp)[std::size_t(k)];
@@ -387,7 +427,22 @@ void GlRenderer::render_pass(const ValidSettings& valid, int k) {
     if (!r.meshes.empty()) {
         r.mesh.use();
         r.mesh.set("u_view_projection", vp);
-        for (const auto& m : r.meshes) m->draw();
+        r.mesh.set("u_base_texture", 4);
+        for (const auto& m : r.meshes) {
+            const int material = m->material() >= 0 && std::size_t(m->material()) < r.surfaces.materials.size() ? m->material() : -1;
+            const SurfaceMaterial* file = material >= 0 ? &r.surfaces.materials[std::size_t(material)] : nullptr;
+            const int texture = file ? file->base_colour_texture : -1;
+            const bool textured = texture >= 0 && std::size_t(texture) < r.surface_textures.size();
+            r.mesh.set("u_material", float(material + 1));
+            r.mesh.set("u_base_factor", file ? glm::vec4(file->base_colour, file->opacity) : glm::vec4(1.0f));
+            r.mesh.set("u_textured", textured ? 1 : 0);
+            if (textured) {
+                glActiveTexture(GL_TEXTURE4);
+                glBindTexture(GL_TEXTURE_2D, r.surface_textures[std::size_t(texture)]->id);
+                glActiveTexture(GL_TEXTURE0);
+            }
+            m->draw();
+        }
     }
     if (!r.spheres.empty()) {
         set_common(r.sphere);
@@ -405,11 +460,35 @@ void GlRenderer::render_pass(const ValidSettings& valid, int k) {
         glBlendFunc(GL_ONE, GL_ONE);
     }
     glBindVertexArray(r.empty_vao.id);
-    set_common(shade);
-    shade.set("u_gbuffer_normal", 2);
-    shade.set("u_gbuffer_position", 3);
+    glActiveTexture(GL_TEXTURE5);
+    glBindTexture(GL_TEXTURE_2D, r.gbuffer_base.id);
+    glActiveTexture(GL_TEXTURE0);
     glDepthFunc(GL_GREATER);
-    glDrawArrays(GL_TRIANGLES, 0, 3);
+    // One full-screen pass per material drawn (0: the look's), each shading only its own pixels,
+    // with its resolved inputs and its own compile-time Fresnel form.
+    for (const int id : r.drawn_materials) {
+        const ResolvedSurface* file = id > 0 ? &surfaces[std::size_t(id - 1)] : nullptr;
+        const ShadingInputs& inputs = file ? file->shading : shading;
+        const Program& pass = r.variant(r.shades_by_defines, "render_fullscreen.vert", "render_shade.frag", surface_defines(inputs, s.look));
+        set_common(pass);
+        pass.set("u_shading", inputs);
+        pass.set("u_gbuffer_normal", 2);
+        pass.set("u_gbuffer_position", 3);
+        pass.set("u_gbuffer_base", 5);
+        pass.set("u_material", float(id));
+        pass.set("u_transparent", r.transparent ? 1 : 0);
+        const bool colours = file && std::any_of(r.meshes.begin(), r.meshes.end(), [&](const auto& m) { return m->material() + 1 == id && m->has_colours(); });
+        pass.set("u_surface_varies", file && file->varies(colours) ? 1 : 0);
+        pass.set("u_surface_gltf", file && file->gltf ? 1 : 0);
+        pass.set("u_keep_kd", file && file->keep_kd ? 1 : 0);
+        pass.set("u_keep_ks", file && file->keep_ks ? 1 : 0);
+        pass.set("u_keep_fresnel", file && file->keep_fresnel ? 1 : 0);
+        pass.set("u_metallic", file ? file->metallic : 0.0f);
+        pass.set("u_f0_dielectric", file ? file->f0_dielectric : glm::vec3(0.04f));
+        pass.set("u_alpha_cutoff", file && file->alpha_cutoff ? *file->alpha_cutoff : -1.0f);
+        pass.set("u_opacity", file ? (file->alpha_cutoff ? (file->base_factor.w >= *file->alpha_cutoff ? 1.0f : 0.0f) : file->base_factor.w) : 1.0f);
+        glDrawArrays(GL_TRIANGLES, 0, 3);
+    }
     set_common(background_program);
     background_program.set("u_background_colour", film.background.colour);
     glDepthFunc(GL_LEQUAL);

@@ -2,6 +2,7 @@
 // named steps camera_rays → trace → shading_normals → shadow_visibility → shade_samples → resolve.
 #include "glance/angles.h"
 #include "glance/render.h"
+#include "glance/surface.h"
 
 #include "embree_scene.h"
 #include "glance/error.h"
@@ -9,7 +10,6 @@
 #include "glance/materials.h"
 #include "io/memory.h"
 #include "sampling.h"
-#include "surface.h"
 
 #include <fmt/core.h>
 #include <glm/glm.hpp>
@@ -307,21 +307,19 @@ void shadow_visibility(const SceneAccel::Impl& accel, bool shadows, glm::vec3 li
         if (b.shadow[k].tfar < 0.0f) b.visibility[b.shadow_of[k]] = 0.0f;
 }
 
-// What an output variable other than the shaded colour shows at a hit.
+// What an output variable other than the shaded colour needs: Aov::Fresnel shows the surface's
+// own F (its shading inputs'); Aov::SchlickError |Schlick − exact| for the look's material.
 struct AovInputs {
     Aov aov;
-    FresnelParams blend, schlick, exact;
+    FresnelParams schlick, exact;
 };
 
-AovInputs resolve_aov(const Look& look, const FresnelParams& blend) {
+AovInputs resolve_aov(const Look& look) {
     const Interface surface = interface_of(look.material);
-    return {look.aov, blend, resolve_fresnel({FresnelModel::Schlick}, surface), resolve_fresnel({FresnelModel::Exact}, surface)};
+    return {look.aov, resolve_fresnel({FresnelModel::Schlick}, surface), resolve_fresnel({FresnelModel::Exact}, surface)};
 }
 
-glm::vec3 aov_value(const AovInputs& a, float c) {
-    if (a.aov == Aov::Fresnel) return reflectance(a.blend, c);
-    return glm::abs(reflectance(a.schlick, c) - reflectance(a.exact, c)); // Aov::SchlickError
-}
+glm::vec3 schlick_error(const AovInputs& a, float c) { return glm::abs(reflectance(a.schlick, c) - reflectance(a.exact, c)); }
 
 // The polarizing filter of Look::polarizer_deg, with the camera basis its axis is made from.
 struct Filter {
@@ -392,7 +390,9 @@ void shade_samples(const Surfaces& surfaces, const AovInputs& aov, const Filter&
         const ShadingInputs& in = surfaces.file.empty() ? surfaces.look : surfaces.at(rh, scratch, opacity);
         b.coverage[i] = opacity;
         if (aov.aov != Aov::Shaded) {
-            b.colour[i] = aov_value(aov, view_cosine(nrm, view));
+            const float c = view_cosine(nrm, view);
+            b.colour[i] = aov.aov == Aov::Fresnel ? reflectance(in.fresnel, c) : schlick_error(aov, c);
+            if (transparent) b.colour[i] *= opacity;
             continue;
         }
         const glm::vec3 env_at_r = env.radiance(mirror_direction(nrm, view));
@@ -513,7 +513,7 @@ RenderedLayers render_layers(const SceneAccel& accel, const Environment& env, co
     check_camera_placement(s.camera, scene.bounds());
     const CameraFrame cam = camera_frame(s.camera, film);
     const ShadingInputs shading = resolve_shading(s.look, env);
-    const AovInputs aov = resolve_aov(s.look, shading.fresnel);
+    const AovInputs aov = resolve_aov(s.look);
     const Filter filter = filter_of(s.look, cam);
     const std::vector<ResolvedSurface> file_surfaces = resolve_surfaces(scene, s.look, shading);
     const Surfaces surfaces{scene, shading, file_surfaces};

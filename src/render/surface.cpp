@@ -7,7 +7,7 @@
 //         ks = min(1, F0 (s + 8)/8), the peak of the normalised Blinn-Phong lobe (Akenine-Möller
 //         et al., Real-Time Rendering, 4th ed., §9.8).
 //   Both  opacity (d; base alpha) multiplies coverage only: glance traces no refraction.
-#include "surface.h"
+#include "glance/surface.h"
 
 #include "glance/error.h"
 #include "glance/fresnel.h"
@@ -19,7 +19,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace glance::render_detail {
+namespace glance {
 
 namespace {
 
@@ -136,4 +136,4 @@ void shade_inputs_at(const ResolvedSurface& s, glm::vec4 base, ShadingInputs& ou
     if (!s.keep_ks) out.ks = specular_of(f0, out.shininess);
 }
 
-} // namespace glance::render_detail
+} // namespace glance

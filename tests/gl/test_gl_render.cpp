@@ -142,6 +142,22 @@ TEST(GlRender, PolarizedSphereMatchesCpu) {
 TEST(GlRender, PolarizedGoldTeapotMatchesCpu) {
     compare(glance::load_scene("teapot"), default_env(), "exact", "teapot gold, polarizer 90", 40.0, 90.0f, "gold");
 }
+// A model file's own materials (a texture, KHR_materials_ior), then the same with a metal whose
+// base colour varies by vertex colours, and a half-transparent surface: each backend's mapping
+// (surface.cpp, render.glsl's surface_inputs) against the other.
+TEST(GlRender, FileMaterialsTexturesAndVertexColoursMatchCpu) {
+    glance::Scene scene = glance::load_scene(std::string(GLANCE_TEST_DIR) + "/../../examples/models/blender-style.gltf");
+    ASSERT_EQ(scene.materials.size(), 2u);
+    ASSERT_EQ(scene.textures.size(), 1u);
+    compare(scene, default_env(), "exact", "blender-style glTF");
+    scene.materials[0].metallic = 1.0f;
+    glance::Mesh& sphere = scene.meshes[0].material == 0 ? scene.meshes[0] : scene.meshes[1];
+    sphere.colours.resize(sphere.positions.size());
+    for (std::size_t i = 0; i < sphere.colours.size(); ++i)
+        sphere.colours[i] = glm::vec4(0.5f + 0.5f * glm::normalize(sphere.normals[i]), 1.0f);
+    scene.materials[1].opacity = 0.5f;
+    compare(scene, default_env(), "schlick", "glTF metal with vertex colours");
+}
 TEST(GlRender, TeapotMatchesCpu) { compare(glance::load_scene("teapot"), default_env(), "schlick", "teapot schlick"); }
 
 std::string shared(const std::string& path) { return std::string(GLANCE_SHARED_DATA) + "/" + path; }

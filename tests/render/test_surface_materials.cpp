@@ -1,11 +1,10 @@
 // A model file's materials on the note's two layers (src/render/surface.cpp, docs/MATERIALS.md):
 // each mapping against the one shading definition called with the inputs the table gives, the
 // texture sampler's wrap and filter modes, the look's overrides, vertex colours and opacity.
-#include "render/surface.h"
-
 #include <glance/error.h>
 #include <glance/fresnel.h>
 #include <glance/render.h>
+#include <glance/surface.h>
 
 #include <glm/glm.hpp>
 #include <gtest/gtest.h>
@@ -13,7 +12,6 @@
 #include <cmath>
 
 using namespace glance;
-using render_detail::sample;
 
 namespace {
 constexpr int kSize = 32;
@@ -151,7 +149,7 @@ TEST(SurfaceMaterials, GltfMetalIsSchlickOnItsBaseColourAndRoughnessSetsTheLobe)
         EXPECT_NEAR(r.layers[0].at(mid, mid)[k], fresnel::schlick(double(m.base_colour[k]), c), 1e-5) << k;
     // The table's inputs: kd = 0 for a metal; s = 2/α² − 2 with α = roughness²; ks = min(1, F0 (s + 8)/8).
     const float alpha = 0.7f * 0.7f, shininess = 2.0f / (alpha * alpha) - 2.0f;
-    const std::vector<render_detail::ResolvedSurface> resolved = render_detail::resolve_surfaces(scene, s.look, resolve_shading(s.look, env));
+    const std::vector<ResolvedSurface> resolved = resolve_surfaces(scene, s.look, resolve_shading(s.look, env));
     ASSERT_EQ(resolved.size(), 1u);
     EXPECT_EQ(resolved[0].shading.kd, glm::vec3(0.0f));
     EXPECT_FLOAT_EQ(resolved[0].shading.shininess, shininess);
@@ -161,7 +159,7 @@ TEST(SurfaceMaterials, GltfMetalIsSchlickOnItsBaseColourAndRoughnessSetsTheLobe)
     // A dielectric glTF material uses the render's own form at its index (KHR_materials_ior).
     scene.materials[0].metallic = 0.0f;
     scene.materials[0].ior = 1.45f;
-    const auto dielectric = render_detail::resolve_surfaces(scene, s.look, resolve_shading(s.look, env));
+    const auto dielectric = resolve_surfaces(scene, s.look, resolve_shading(s.look, env));
     EXPECT_EQ(dielectric[0].shading.fresnel.model, FresnelModel::Exact);
     EXPECT_FLOAT_EQ(dielectric[0].shading.fresnel.surface.eta.x, 1.45f);
     EXPECT_EQ(dielectric[0].shading.kd, m.base_colour);

@@ -1,8 +1,11 @@
-// Internal to the render module: a model file's materials (glance/scene.h SurfaceMaterial) as the
-// note's two layers, by the table of docs/MATERIALS.md, resolved once per render; per hit only
-// what a texture or the vertex colours change is computed again.
+// glance/surface.h — a model file's materials (glance/scene.h SurfaceMaterial) as the note's two
+// layers, by the table of docs/MATERIALS.md (src/render/surface.cpp), resolved once per render;
+// per hit only what a texture or the vertex colours change is computed again. Both backends use
+// it: the CPU per sample, the OpenGL backend per pixel (shaders/render.glsl surface_inputs, the
+// GLSL of shade_inputs_at).
 #pragma once
 
+#include "glance/export.h"
 #include "glance/render.h"
 
 #include <glm/vec2.hpp>
@@ -10,7 +13,7 @@
 
 #include <vector>
 
-namespace glance::render_detail {
+namespace glance {
 
 /// One file material, resolved against the render's look and environment.
 struct ResolvedSurface {
@@ -30,13 +33,13 @@ struct ResolvedSurface {
 
 /// Every material of the scene (index = Scene::materials' index). Throws glance::Error naming the
 /// material for values the look's checks refuse, or for the polarizer on a metallic material.
-std::vector<ResolvedSurface> resolve_surfaces(const Scene& scene, const Look& look, const ShadingInputs& base);
+GLANCE_API std::vector<ResolvedSurface> resolve_surfaces(const Scene& scene, const Look& look, const ShadingInputs& base);
 
 /// The texture's colour at uv (bilinear, or nearest when the sampler says so; its wrap modes).
-glm::vec4 sample(const SurfaceTexture& texture, glm::vec2 uv);
+GLANCE_API glm::vec4 sample(const SurfaceTexture& texture, glm::vec2 uv);
 
 /// The shading inputs at one hit of a varying surface: base = factor × texel × vertex colour.
 /// opacity receives the base alpha (after the MASK cutoff).
-void shade_inputs_at(const ResolvedSurface& s, glm::vec4 base, ShadingInputs& out, float& opacity);
+GLANCE_API void shade_inputs_at(const ResolvedSurface& s, glm::vec4 base, ShadingInputs& out, float& opacity);
 
-} // namespace glance::render_detail
+} // namespace glance
