@@ -208,6 +208,9 @@ void report_loading(const RenderArgs& a, const Scene& scene, const Environment& 
         warn(a.quiet, fmt::format("{}: skipped {} degenerate triangles", a.model, scene.report.degenerate_triangles));
     if (scene.report.repaired_normals > 0)
         warn(a.quiet, fmt::format("{}: recomputed {} unusable normals", a.model, scene.report.repaired_normals));
+    if (scene.report.skipped_cameras > 0)
+        warn(a.quiet, fmt::format("{}: skipped {} cameras (orthographic, or unusable: glance info lists the rest)", a.model,
+                                  scene.report.skipped_cameras));
     if (env.stats().replaced_texels > 0)
         warn(a.quiet, fmt::format("{}: replaced {} NaN, infinite, negative or out-of-range values", a.env,
                                   env.stats().replaced_texels));
