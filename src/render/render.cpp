@@ -371,6 +371,25 @@ struct Surfaces {
 void shade_samples(const Surfaces& surfaces, const AovInputs& aov, const Filter& filter, const Environment& env,
                    const Background& bg, std::size_t n, TileBuffers& b) {
     const bool layers = !b.layers.empty(), transparent = bg.kind == Background::Kind::Transparent;
+    if (surfaces.file.empty() && !filter.on && !layers && aov.aov == Aov::Shaded) {
+        // The common case on its own, as tight as it was before materials, the filter and the
+        // layers: one look, every hit opaque (bench/README.md, "nothing slower").
+        for (std::size_t i = 0; i < n; ++i) {
+            const RTCRayHit& rh = b.primary[i];
+            const glm::vec3 dir = direction_of(rh);
+            if (!is_hit(rh)) {
+                b.coverage[i] = 0.0f;
+                b.colour[i] = bg.kind == Background::Kind::Environment ? env.radiance(dir)
+                              : bg.kind == Background::Kind::Colour    ? bg.colour
+                                                                       : glm::vec3(0.0f);
+                continue;
+            }
+            const glm::vec3 nrm = b.normal[i], view = -dir;
+            b.coverage[i] = 1.0f;
+            b.colour[i] = shade(surfaces.look, nrm, view, env.radiance(mirror_direction(nrm, view)), b.visibility[i]);
+        }
+        return;
+    }
     ShadingInputs scratch;
     for (std::size_t i = 0; i < n; ++i) {
         const RTCRayHit& rh = b.primary[i];
