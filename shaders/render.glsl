@@ -112,7 +112,8 @@ uniform int u_surface_varies, u_surface_gltf, u_keep_kd, u_keep_ks, u_keep_fresn
 uniform float u_metallic;
 uniform vec3 u_f0_dielectric;
 uniform float u_alpha_cutoff;   ///< < 0: none (alphaMode BLEND or OPAQUE)
-uniform float u_opacity;        ///< the material's opacity where it does not vary
+uniform int u_alpha_from_colour; ///< 1: the base colour's alpha is the opacity (glTF BLEND, MASK)
+uniform float u_opacity;        ///< the material's opacity factor (d; baseColorFactor's alpha)
 uniform int u_transparent;      ///< 1: colour premultiplied by opacity, as the CPU's shade_samples
 
 /// A glTF metal's Fresnel, Schlick's form on a per-channel F0 (surface.cpp's schlick_on).
@@ -127,10 +128,9 @@ FresnelParams schlick_on(FresnelParams p, vec3 f0) {
 /// The shading inputs of this pixel's surface from the G-buffer's base colour: src/render/
 /// surface.cpp's shade_inputs_at, line for line, where the material varies; else as uploaded.
 ShadingInputs surface_inputs(ShadingInputs inputs, vec4 base, out float opacity) {
-    opacity = u_opacity;
+    opacity = u_alpha_from_colour == 1 && u_surface_varies == 1 ? base.a : u_opacity;
+    if (u_alpha_cutoff >= 0.0) opacity = opacity >= u_alpha_cutoff ? 1.0 : 0.0;
     if (u_surface_varies == 0) return inputs;
-    opacity = base.a;
-    if (u_alpha_cutoff >= 0.0) opacity = base.a >= u_alpha_cutoff ? 1.0 : 0.0;
     vec3 colour = clamp(base.rgb, vec3(0.0), vec3(1.0));
     if (u_keep_kd == 0) inputs.kd = u_surface_gltf == 1 ? colour * (1.0 - u_metallic) : colour;
     if (u_surface_gltf == 0) return inputs;

@@ -76,7 +76,7 @@ vec3 shade_polarized(ShadingInputs inputs, vec3 n, vec3 v, vec3 env_radiance_at_
     vec3 s = cross(n, v);
     float len = length(s);
     float cos_a = len > 0.0 ? dot(axis, s) / len : 1.0;
-    float cos2 = cos_a * cos_a, sin2 = 1.0 - cos2;
+    float cos2 = min(cos_a * cos_a, 1.0), sin2 = 1.0 - cos2;
     vec3 f = 0.5 * (rs + rp);
     return 0.5 * (vec3(1.0) - f) * blinn_phong(inputs, n, v, light_visibility) + 0.5 * (rs * cos2 + rp * sin2) * env_radiance_at_r;
 }

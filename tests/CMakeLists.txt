@@ -37,6 +37,8 @@ target_link_libraries(test_env PRIVATE TBB::tbb) # one-thread arenas: the analys
 glance_test(test_scene scene/test_scene.cpp scene/test_obj.cpp scene/test_gltf.cpp scene/test_obj_materials.cpp
   scene/test_gltf_materials.cpp)
 target_link_libraries(test_scene PRIVATE PkgConfig::ZLIB) # PNG files of known bytes (scene/texture_support.h)
+glance_test(test_texture_budget LINK glance_internal scene/test_texture_budget.cpp) # texture.h is internal
+target_link_libraries(test_texture_budget PRIVATE PkgConfig::ZLIB)
 glance_test(test_render render/test_render.cpp render/test_analytic_sphere.cpp render/test_polarizer.cpp
             render/test_layers.cpp)
 glance_test(test_surface render/test_surface_materials.cpp)

@@ -64,6 +64,9 @@ struct SurfaceMaterial {
     float opacity = 1.0f;          ///< OBJ d (or 1 − Tr); glTF baseColorFactor's alpha (alphaMode BLEND/MASK)
     /// glTF alphaMode MASK's alphaCutoff (default 0.5): coverage is 1 where alpha ≥ it, else 0.
     std::optional<float> alpha_cutoff;
+    /// glTF alphaMode BLEND or MASK: the base colour texture's and COLOR_0's alpha multiply the
+    /// opacity too. OPAQUE (glTF 2.0 §3.9.4) and OBJ (map_Kd's alpha is not MTL's dissolve) ignore them.
+    bool alpha_from_colour = false;
     int base_colour_texture = -1;  ///< index into Scene::textures (OBJ map_Kd; glTF baseColorTexture)
     std::optional<glm::vec3> specular; ///< OBJ Ks (glTF: none, made from F0 and roughness)
     std::optional<float> shininess;    ///< OBJ Ns (glTF: none, made from roughness)

@@ -111,7 +111,7 @@ inline ShadedLayers shade_layers_polarized(const ShadingInputs& in, glm::vec3 n,
     const glm::vec3 s = glm::cross(n, v);
     const float len = glm::length(s);
     const float cos_a = len > 0.0f ? glm::dot(axis, s) / len : 1.0f;
-    const float cos2 = cos_a * cos_a, sin2 = 1.0f - cos2;
+    const float cos2 = std::min(cos_a * cos_a, 1.0f), sin2 = 1.0f - cos2;
     const glm::vec3 f = 0.5f * (r.s + r.p);
     return {0.5f * (glm::vec3(1.0f) - f) * blinn_phong(in, n, v, light_visibility),
             0.5f * (r.s * cos2 + r.p * sin2) * env_radiance_at_r};

@@ -24,6 +24,7 @@ struct ResolvedSurface {
     float metallic = 0.0f;
     glm::vec3 f0_dielectric{0.04f}; ///< ((ior − 1)/(ior + 1))², for a glTF metal's mix
     std::optional<float> alpha_cutoff;
+    bool alpha_from_colour = false; ///< SurfaceMaterial::alpha_from_colour
     /// Which of the look's fields replace the file's (Look::overrides).
     bool keep_kd = false, keep_ks = false, keep_fresnel = false;
     /// Whether the base colour changes per hit (a texture or vertex colours): only then are kd,

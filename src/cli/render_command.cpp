@@ -173,16 +173,27 @@ void place_camera(ValidSettings& settings, const RenderJob& job, const Scene& sc
         if (job.look_at) cam.look_at = *job.look_at;
         if (job.fov_given) cam.fov_deg = settings.get().camera.fov_deg;
         if (job.up_given) cam.up = settings.get().camera.up;
-        if (file->aspect && !job.size_given) {
-            // The file's aspect ratio at the width asked for (the default's, 800).
-            const int w = settings.get().film.width;
-            const double h = std::round(double(w) / double(*file->aspect));
-            if (!(h >= 1.0 && h <= double(1 << 20))) throw Error(fmt::format("--camera: the camera's aspect ratio {:g} makes no image", *file->aspect));
-            settings.set_film_size(w, int(h));
+        bool placed = true;
+        try {
+            check_camera_placement(cam, scene.bounds());
+        } catch (const Error& e) {
+            // Chosen by name, the camera's problem is the user's to hear; taken by default, a
+            // camera that cannot see the model costs nothing: glance frames it instead.
+            if (job.camera) throw Error(fmt::format("--camera: the file's camera '{}': {}", printable(file->name), e.problem()));
+            placed = false;
         }
-        check_camera_placement(cam, scene.bounds());
-        settings.set_camera(cam);
-        return;
+        if (placed) {
+            if (file->aspect && !job.size_given) {
+                // The file's aspect ratio at the width asked for (the default's, 800).
+                const int w = settings.get().film.width;
+                const double h = std::round(double(w) / double(*file->aspect));
+                if (!(h >= 1.0 && h <= double(1 << 20)))
+                    throw Error(fmt::format("--camera: the camera's aspect ratio {:g} makes no image", *file->aspect));
+                settings.set_film_size(w, int(h));
+            }
+            settings.set_camera(cam);
+            return;
+        }
     }
     const Film& film = settings.get().film;
     Camera cam = settings.get().camera;

@@ -78,7 +78,6 @@ class MeshBuffers {
     MeshBuffers& operator=(const MeshBuffers&) = delete;
     void draw() const;
     int material() const { return material_; } ///< Mesh::material
-    bool has_colours() const { return colours_; }
 
   private:
     GLuint vao_ = 0, vbo_[4] = {0, 0, 0, 0}, ibo_ = 0;

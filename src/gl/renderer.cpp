@@ -126,6 +126,8 @@ std::vector<glm::vec2> sample_offsets(int n) {
     return s;
 }
 
+constexpr std::size_t kMaxGlMaterials = 256;
+
 const std::vector<std::string_view> kSurfaceFiles = {"fresnel.glsl", "envmap.glsl", "shading.glsl", "render.glsl"};
 std::vector<std::string_view> surface(std::string_view main) {
     std::vector<std::string_view> files = kSurfaceFiles;
@@ -181,6 +183,7 @@ struct GlRenderer::Impl {
     Scene surfaces;
     std::vector<std::unique_ptr<Texture>> surface_textures;
     std::vector<int> drawn_materials; ///< Mesh::material + 1 of what is drawn, each once, ascending
+    std::vector<char> material_has_colours; ///< by Mesh::material + 1: a mesh of it has vertex colours
     std::vector<Sphere> spheres;
     Bounds bounds;
     const Environment* env = nullptr;
@@ -306,6 +309,15 @@ void GlRenderer::set_scene(const Scene& scene) {
         }
     if (!scene.spheres.empty()) drawn(0);
     std::sort(r.drawn_materials.begin(), r.drawn_materials.end());
+    // One shading pass per material drawn: a bound, so a file of 65536 materials is refused at
+    // once instead of taking hours per frame.
+    if (r.drawn_materials.size() > kMaxGlMaterials)
+        throw Error("OpenGL: the model draws " + std::to_string(r.drawn_materials.size()) + " materials, more than the " +
+                    std::to_string(kMaxGlMaterials) + " the OpenGL backend shades (one pass each); use --backend cpu");
+    r.material_has_colours.assign(scene.materials.size() + 1, 0);
+    for (const Mesh& m : scene.meshes)
+        if (m.material >= 0 && std::size_t(m.material) < scene.materials.size() && m.colours.size() == m.positions.size())
+            r.material_has_colours[std::size_t(m.material) + 1] = 1;
     // The file's materials and textures: texels to GL (linear RGBA, the sampler's modes, no
     // mipmaps, as the CPU samples), the rest kept for resolve_surfaces.
     r.surfaces = Scene{};
@@ -477,7 +489,7 @@ void GlRenderer::render_pass(const ValidSettings& valid, int k) {
         pass.set("u_gbuffer_base", 5);
         pass.set("u_material", float(id));
         pass.set("u_transparent", r.transparent ? 1 : 0);
-        const bool colours = file && std::any_of(r.meshes.begin(), r.meshes.end(), [&](const auto& m) { return m->material() + 1 == id && m->has_colours(); });
+        const bool colours = r.material_has_colours[std::size_t(id)] != 0;
         pass.set("u_surface_varies", file && file->varies(colours) ? 1 : 0);
         pass.set("u_surface_gltf", file && file->gltf ? 1 : 0);
         pass.set("u_keep_kd", file && file->keep_kd ? 1 : 0);
@@ -486,7 +498,8 @@ void GlRenderer::render_pass(const ValidSettings& valid, int k) {
         pass.set("u_metallic", file ? file->metallic : 0.0f);
         pass.set("u_f0_dielectric", file ? file->f0_dielectric : glm::vec3(0.04f));
         pass.set("u_alpha_cutoff", file && file->alpha_cutoff ? *file->alpha_cutoff : -1.0f);
-        pass.set("u_opacity", file ? (file->alpha_cutoff ? (file->base_factor.w >= *file->alpha_cutoff ? 1.0f : 0.0f) : file->base_factor.w) : 1.0f);
+        pass.set("u_alpha_from_colour", file && file->alpha_from_colour ? 1 : 0);
+        pass.set("u_opacity", file ? file->base_factor.w : 1.0f);
         glDrawArrays(GL_TRIANGLES, 0, 3);
     }
     set_common(background_program);

@@ -272,7 +272,8 @@ void shading_normals(const Scene& scene, glm::vec3 origin, std::size_t n, TileBu
             const float w0 = 1.0f - rh.hit.u - rh.hit.v;
             nrm = w0 * m.normals[tri[0]] + rh.hit.u * m.normals[tri[1]] + rh.hit.v * m.normals[tri[2]];
             if (layers) {
-                b.layers[i].uv = m.uvs.empty() ? glm::vec2(0.0f) : w0 * m.uvs[tri[0]] + rh.hit.u * m.uvs[tri[1]] + rh.hit.v * m.uvs[tri[2]];
+                b.layers[i].uv = m.uvs.size() != m.positions.size() ? glm::vec2(0.0f)
+                                                                    : w0 * m.uvs[tri[0]] + rh.hit.u * m.uvs[tri[1]] + rh.hit.v * m.uvs[tri[2]];
                 b.layers[i].material = float(m.material + 1);
             }
         } else {
@@ -347,7 +348,7 @@ struct Surfaces {
         const Mesh& m = scene.meshes[rh.hit.geomID];
         if (m.material < 0 || std::size_t(m.material) >= file.size()) return look;
         const ResolvedSurface& s = file[std::size_t(m.material)];
-        const bool colours = !m.colours.empty();
+        const bool colours = m.colours.size() == m.positions.size(); // a library-built mesh may hold fewer
         if (!s.varies(colours)) {
             opacity = s.alpha_cutoff ? (s.base_factor.w >= *s.alpha_cutoff ? 1.0f : 0.0f) : s.base_factor.w;
             return s.shading;
@@ -356,7 +357,8 @@ struct Surfaces {
         const float w0 = 1.0f - rh.hit.u - rh.hit.v;
         glm::vec4 base = s.base_factor;
         if (s.texture) {
-            const glm::vec2 uv = m.uvs.empty() ? glm::vec2(0.0f) : w0 * m.uvs[tri[0]] + rh.hit.u * m.uvs[tri[1]] + rh.hit.v * m.uvs[tri[2]];
+            const glm::vec2 uv = m.uvs.size() != m.positions.size() ? glm::vec2(0.0f)
+                                                                     : w0 * m.uvs[tri[0]] + rh.hit.u * m.uvs[tri[1]] + rh.hit.v * m.uvs[tri[2]];
             base *= sample(*s.texture, uv);
         }
         if (colours) base *= w0 * m.colours[tri[0]] + rh.hit.u * m.colours[tri[1]] + rh.hit.v * m.colours[tri[2]];

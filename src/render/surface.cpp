@@ -68,7 +68,7 @@ int texel_index(float x, int size, SurfaceTexture::Wrap mode) {
 } // namespace
 
 glm::vec4 sample(const SurfaceTexture& t, glm::vec2 uv) {
-    if (t.width <= 0 || t.height <= 0 || t.texels.empty()) return glm::vec4(1.0f);
+    if (t.width <= 0 || t.height <= 0 || t.texels.size() != std::size_t(t.width) * std::size_t(t.height)) return glm::vec4(1.0f);
     if (!(std::isfinite(uv.x) && std::isfinite(uv.y))) uv = glm::vec2(0.0f);
     const auto at = [&](int x, int y) { return t.texels[std::size_t(y) * std::size_t(t.width) + std::size_t(x)]; };
     // Texel (i, j) covers [i, i + 1) × [j, j + 1) in texel units: u·W, v·H (v = 0 the top row).
@@ -95,6 +95,7 @@ std::vector<ResolvedSurface> resolve_surfaces(const Scene& scene, const Look& lo
         r.gltf = m.gltf;
         r.base_factor = glm::vec4(m.base_colour, m.opacity);
         r.alpha_cutoff = m.alpha_cutoff;
+        r.alpha_from_colour = m.alpha_from_colour;
         r.metallic = m.gltf ? std::clamp(m.metallic, 0.0f, 1.0f) : 0.0f;
         r.keep_kd = keep.diffuse, r.keep_ks = keep.specular, r.keep_fresnel = keep.surface;
         if (m.base_colour_texture >= 0 && std::size_t(m.base_colour_texture) < scene.textures.size())
@@ -104,6 +105,10 @@ std::vector<ResolvedSurface> resolve_surfaces(const Scene& scene, const Look& lo
             throw fail(fmt::format("ior {:g} is outside [{:g}, {:g}]", *m.ior, fresnel::kMinEta, fresnel::kMaxEta));
         const float ior = m.ior.value_or(m.gltf ? 1.5f : look.material.ior);
         r.f0_dielectric = glm::vec3(ior_zero ? 1.0f : float(fresnel::f0_from_ior(double(ior))));
+        if (keep.surface) { // --ior, --f0 or --material: the look's surface, and no metal of the file's
+            r.metallic = 0.0f;
+            r.f0_dielectric = interface_of(look.material).f0;
+        }
         if (!keep.surface) {
             if (ior_zero || r.metallic > 0.0f) {
                 r.shading.fresnel = schlick_on(r.f0_dielectric); // per hit again when the base varies
@@ -126,8 +131,8 @@ std::vector<ResolvedSurface> resolve_surfaces(const Scene& scene, const Look& lo
 }
 
 void shade_inputs_at(const ResolvedSurface& s, glm::vec4 base, ShadingInputs& out, float& opacity) {
-    opacity = base.w;
-    if (s.alpha_cutoff) opacity = base.w >= *s.alpha_cutoff ? 1.0f : 0.0f;
+    opacity = s.alpha_from_colour ? base.w : s.base_factor.w;
+    if (s.alpha_cutoff) opacity = opacity >= *s.alpha_cutoff ? 1.0f : 0.0f;
     const glm::vec3 colour = glm::clamp(glm::vec3(base), glm::vec3(0.0f), glm::vec3(1.0f));
     if (!s.keep_kd) out.kd = s.gltf ? colour * (1.0f - s.metallic) : colour;
     if (!s.gltf) return; // OBJ: ks and the Fresnel surface do not depend on the colour

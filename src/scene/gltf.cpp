@@ -591,6 +591,7 @@ class Reader {
         const float alpha = unit(pbr.baseColorFactor[3], "baseColorFactor");
         if (g.alphaMode == "BLEND" || g.alphaMode == "MASK") {
             m.opacity = alpha;
+            m.alpha_from_colour = true; // §3.9.4: the texture's and COLOR_0's alpha too; OPAQUE ignores alpha
         } else if (!g.alphaMode.empty() && g.alphaMode != "OPAQUE") {
             throw fail(where + ": alphaMode '" + printable(g.alphaMode.substr(0, 40)) + "' is not OPAQUE, MASK or BLEND");
         }
@@ -652,6 +653,7 @@ class Reader {
         SurfaceTexture out;
         if (const auto it = by_image.find(source); it != by_image.end()) {
             out = scene.textures[std::size_t(it->second)];
+            budget.charge_copy(out); // the copy holds texels too: one budget for all of them
         } else {
             by_image.emplace(source, int(scene.textures.size()));
             std::string name = "image " + std::to_string(source), what = path_ + ": image " + std::to_string(source);

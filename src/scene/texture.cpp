@@ -16,10 +16,7 @@ SurfaceTexture TextureBudget::decode(const std::vector<unsigned char>& bytes, co
     if (!png && !jpeg) throw Error(what + ": not a PNG or JPEG image (the texture formats glance reads)");
     // decode_image sniffs the same signatures, so only the two 8-bit sRGB decoders can run here.
     const Image image = decode_image(bytes, what, limits_);
-    texels_ += std::int64_t(image.width) * image.height;
-    if (texels_ > limits_.max_pixels)
-        throw Error(model_ + ": its textures hold more than " + std::to_string(limits_.max_pixels) +
-                    " texels in all, the limit of one image");
+    add(std::int64_t(image.width) * image.height);
     SurfaceTexture t;
     t.name = std::move(name);
     t.width = image.width;
@@ -40,5 +37,14 @@ double surface_data_bytes(const Scene& scene) {
     for (const SurfaceTexture& t : scene.textures) bytes += double(t.texels.size()) * sizeof(glm::vec4);
     return bytes;
 }
+
+void TextureBudget::add(std::int64_t texels) {
+    texels_ += texels;
+    if (texels_ > limits_.max_pixels)
+        throw Error(model_ + ": its textures hold more than " + std::to_string(limits_.max_pixels) +
+                    " texels in all, the limit of one image");
+}
+
+void TextureBudget::charge_copy(const SurfaceTexture& texture) { add(std::int64_t(texture.width) * texture.height); }
 
 } // namespace glance::detail

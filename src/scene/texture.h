@@ -20,8 +20,12 @@ class TextureBudget {
     /// glance/image.h) by the hardened readers, 8-bit sRGB to linear by the exact EOTF and alpha
     /// linear; what names it in messages ("m.gltf: image 0 'a.png'"). Throws glance::Error.
     SurfaceTexture decode(const std::vector<unsigned char>& bytes, const std::string& what, std::string name);
+    /// Counts a copy of a decoded texture (one image under another sampler) against the same
+    /// budget: copies hold texels too. Throws glance::Error past the limit.
+    void charge_copy(const SurfaceTexture& texture);
 
   private:
+    void add(std::int64_t texels);
     const std::string& model_;
     ImageLimits limits_;
     std::int64_t texels_ = 0;

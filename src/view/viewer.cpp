@@ -10,6 +10,7 @@
 
 #include "glance/angles.h"
 #include "glance/error.h"
+#include "glance/surface.h"
 #include "glance/fresnel.h"
 #include "glance/gl.h"
 #include "glance/materials.h"
@@ -321,7 +322,8 @@ void Viewer::camera_changed() {
 void Viewer::look_changed() {
     try {
         ValidSettings v(settings_);
-        (void)resolve_shading(settings_.look, current_); // e.g. a blend that does not apply to the material
+        const ShadingInputs inputs = resolve_shading(settings_.look, current_); // e.g. a blend that does not apply to the material
+        (void)resolve_surfaces(job_.scene, settings_.look, inputs); // e.g. the filter on a metallic file material
         valid_.emplace(std::move(v));
         restart_ = true;
     } catch (const Error& e) {

@@ -87,3 +87,19 @@ TEST(CameraChoice, AnotherCameraFlagMeansGlancesFraming) {
     EXPECT_EQ(named.position, glm::vec3(0, 0, 6));
     EXPECT_EQ(named.fov_deg, 25.0f);
 }
+
+TEST(CameraChoice, ADefaultCameraThatCannotSeeTheModelGivesWayToTheFraming) {
+    Scene scene = scene_with_cameras();
+    scene.cameras[0].camera.position = {0, 0, 1e9f}; // valid, but 1e9 radii away
+    scene.cameras[0].camera.look_at = {0, 0, 0};
+    cli::RenderArgs a;
+    EXPECT_EQ(placed(a, scene).position, frame_bounds(scene.bounds(), 40.0f, 1.0f).position);
+    a.camera = "front"; // chosen by name: its problem is said
+    try {
+        placed(a, scene);
+        ADD_FAILURE();
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("--camera: the file's camera 'front'"), std::string::npos) << e.what();
+    }
+}
+

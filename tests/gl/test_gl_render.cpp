@@ -156,7 +156,53 @@ TEST(GlRender, FileMaterialsTexturesAndVertexColoursMatchCpu) {
     for (std::size_t i = 0; i < sphere.colours.size(); ++i)
         sphere.colours[i] = glm::vec4(0.5f + 0.5f * glm::normalize(sphere.normals[i]), 1.0f);
     scene.materials[1].opacity = 0.5f;
+    scene.materials[1].alpha_from_colour = true; // BLEND
     compare(scene, default_env(), "schlick", "glTF metal with vertex colours");
+    // The half-transparent cube on a transparent background: both backends premultiply by the
+    // opacity and divide by the coverage, so colour and alpha agree pixel for pixel.
+    glance::RenderSettings s = settings_for(scene, "schlick");
+    s.film.background.kind = glance::Background::Kind::Transparent;
+    glance::Image gl;
+    RENDER_GL_OR_SKIP(gl, scene, default_env(), s);
+    const glance::Image cpu = glance::render(scene, default_env(), s);
+    ASSERT_EQ(gl.channels, 4);
+    int half = 0;
+    double se = 0;
+    long n = 0;
+    for (int y = 2; y < kSize - 2; ++y)
+        for (int x = 2; x < kSize - 2; ++x) {
+            const float a = cpu.at(x, y)[3];
+            if (std::abs(a - 0.5f) < 1e-6f) ++half;
+            if (a != gl.at(x, y)[3]) continue; // an edge pixel where the two rasterise differently
+            for (int k = 0; k < 4; ++k) se += std::pow(double(cpu.at(x, y)[k]) - gl.at(x, y)[k], 2);
+            n += 4;
+        }
+    EXPECT_GT(half, 1000); // the cube's interior has alpha 0.5
+    EXPECT_GT(10 * std::log10(1.0 / (se / double(n))), 40.0);
+}
+// One shading pass per drawn material: past 256 the GL backend refuses at once, naming the CPU.
+TEST(GlRender, TooManyMaterialsAreRefusedNamingTheCpuBackend) {
+    glance::Scene scene;
+    for (int i = 0; i < 300; ++i) {
+        glance::Mesh m;
+        const float x = float(i % 20), y = float(i / 20);
+        m.positions = {{x, y, 0}, {x + 0.5f, y, 0}, {x, y + 0.5f, 0}};
+        m.normals.assign(3, glm::vec3(0, 0, 1));
+        m.indices = {0, 1, 2};
+        m.material = i;
+        scene.meshes.push_back(m);
+        scene.materials.push_back({});
+    }
+    glance::RenderSettings s = settings_for(scene, "schlick");
+    s.film.width = s.film.height = 16;
+    try {
+        glance::Image img;
+        RENDER_GL_OR_SKIP(img, scene, default_env(), s);
+        ADD_FAILURE() << "300 materials accepted";
+    } catch (const glance::Error& e) {
+        EXPECT_NE(std::string(e.what()).find("300 materials"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("--backend cpu"), std::string::npos) << e.what();
+    }
 }
 TEST(GlRender, TeapotMatchesCpu) { compare(glance::load_scene("teapot"), default_env(), "schlick", "teapot schlick"); }
 

@@ -204,3 +204,49 @@ TEST(SurfaceMaterials, PolarizerIsRefusedOnAMetallicFileMaterial) {
     s.look.overrides.surface = true; // --ior/--material given: the look's exact surface on every mesh
     EXPECT_NO_THROW(render(scene, grey_map(), s));
 }
+
+TEST(SurfaceMaterials, TextureAlphaCountsOnlyForBlendAndMask) {
+    Scene scene;
+    scene.meshes.push_back(quad(0));
+    SurfaceTexture t;
+    t.width = t.height = 1;
+    t.texels = {{1, 1, 1, 0.3f}};
+    scene.textures.push_back(t);
+    SurfaceMaterial m;
+    m.gltf = true;
+    m.base_colour_texture = 0;
+    scene.materials.push_back(m); // OPAQUE: alpha ignored (glTF 2.0 §3.9.4)
+    RenderSettings s = settings();
+    s.film.background.kind = Background::Kind::Transparent;
+    const Environment env = grey_map();
+    EXPECT_EQ(render(scene, env, s).at(kSize / 2, kSize / 2)[3], 1.0f);
+    scene.materials[0].alpha_from_colour = true; // BLEND
+    EXPECT_NEAR(render(scene, env, s).at(kSize / 2, kSize / 2)[3], 0.3f, 1e-6f);
+    scene.materials[0].alpha_cutoff = 0.25f; // MASK: 0.3 passes the cut
+    EXPECT_EQ(render(scene, env, s).at(kSize / 2, kSize / 2)[3], 1.0f);
+}
+
+TEST(SurfaceMaterials, AGivenSurfaceReplacesTheFilesMetalToo) {
+    Scene scene;
+    scene.meshes.push_back(quad(0));
+    SurfaceMaterial m;
+    m.gltf = true;
+    m.metallic = 1.0f;
+    m.base_colour = {0.9f, 0.6f, 0.3f};
+    scene.materials.push_back(m);
+    Look look = settings("exact").look;
+    look.overrides.surface = true; // --ior 1.5
+    const Environment env = grey_map();
+    const auto r = resolve_surfaces(scene, look, resolve_shading(look, env));
+    EXPECT_EQ(r[0].shading.kd, m.base_colour); // no metal left: kd is the base colour
+    EXPECT_EQ(r[0].shading.fresnel.model, FresnelModel::Exact);
+    EXPECT_FLOAT_EQ(r[0].shading.ks.x, std::min(1.0f, 0.04f * (r[0].shading.shininess + 8.0f) / 8.0f));
+}
+
+TEST(SurfaceTextureSampler, ATextureWhoseTexelsDoNotMatchItsSizeReadsWhite) {
+    SurfaceTexture t;
+    t.width = 4, t.height = 4;
+    t.texels = {{0, 0, 0, 1}}; // a library-built texture short of texels
+    EXPECT_EQ(sample(t, {0.5f, 0.5f}), glm::vec4(1.0f));
+}
+
