@@ -9,6 +9,7 @@
 #include <glm/vec4.hpp>
 
 #include "glance/file_access.h"
+#include "glance/image.h"
 
 #include <cstdint>
 #include <optional>
@@ -118,7 +119,9 @@ struct GLANCE_API Scene {
 /// glTF JSON with embedded buffers only, else OBJ); otherwise a path to .obj, .gltf or .glb, read
 /// by the policy of glance/file_access.h. Throws glance::Error naming the file and the problem; a
 /// model with nothing renderable is an error.
-GLANCE_API Scene load_scene(const std::string& spec, const ReadLimits& limits = {});
+/// textures: the image limits of the textures it names (the CLI passes --max-side/--max-pixels,
+/// as for the map); all of one model's textures together hold at most textures.max_pixels.
+GLANCE_API Scene load_scene(const std::string& spec, const ReadLimits& limits = {}, const ImageLimits& textures = {});
 /// Throws glance::Error if rendering the scene would need more than 75% of available_bytes
 /// (default: the machine's physical memory); its texels, uvs and colours count too.
 GLANCE_API void check_memory_for(const Scene& scene, const std::string& name, double available_bytes = 0.0);
@@ -129,15 +132,17 @@ GLANCE_API void check_memory_for_counts(std::uint64_t triangles, std::uint64_t v
 /// Limits on what a glTF's node graph may expand to, computed before anything is expanded.
 struct GltfLimits {
     std::uint64_t max_node_instances = std::uint64_t(1) << 22; ///< node visits, all instances counted
+    ImageLimits textures; ///< as load_scene's
 };
 
-GLANCE_API Scene load_obj(const std::string& path, const ReadLimits& limits = {});
-GLANCE_API Scene load_gltf(const std::string& path, const ReadLimits& limits = {});
+GLANCE_API Scene load_obj(const std::string& path, const ReadLimits& limits = {}, const ImageLimits& textures = {});
+GLANCE_API Scene load_gltf(const std::string& path, const ReadLimits& limits = {}, const ImageLimits& textures = {});
 /// The same from memory (name for messages). An OBJ's mtllib files, and the map_Kd textures of
 /// the materials its faces use, are read through files (the policy, rooted at the model's
 /// folder); with files null (a model from memory or standard input) mtllib is an error.
 GLANCE_API Scene parse_obj(std::string_view text, const std::string& name);
-GLANCE_API Scene parse_obj(std::string_view text, const std::string& name, const ReferencedFiles* files);
+GLANCE_API Scene parse_obj(std::string_view text, const std::string& name, const ReferencedFiles* files,
+                           const ImageLimits& textures = {});
 /// A .gltf's external buffers and images are read through files (the policy, rooted at the
 /// model's folder); with files null only embedded (data: or GLB) buffers and images are allowed.
 GLANCE_API Scene parse_gltf(const std::vector<unsigned char>& bytes, const std::string& name, bool binary,

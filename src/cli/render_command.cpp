@@ -272,7 +272,7 @@ struct Inputs {
             });
             try {
                 Stopwatch clock;
-                scene.emplace(load_scene(a.model, job.read));
+                scene.emplace(load_scene(a.model, job.read, job.settings.film.limits)); // textures: --max-side/--max-pixels
                 model_s = clock.lap();
                 if (build_bvh) {
                     accel.emplace(*scene, threads);

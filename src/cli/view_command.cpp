@@ -23,7 +23,7 @@ int do_view(const RenderArgs& a, const ViewArgs& v) {
     }
     for (const char key : v.keys)
         if (!std::strchr("1234frsh", key)) throw Error(fmt::format("--keys: '{}' is not one of 1 2 3 4 f r s h", printable(std::string(1, key))));
-    Scene scene = load_scene(a.model, job.read);
+    Scene scene = load_scene(a.model, job.read, job.settings.film.limits);
     Environment env = load_environment(a.env, EnvRange::Hdr, job.env_rotate, job.settings.film.limits, job.read);
     report_loading(a, scene, env);
     place_camera(settings, job, scene); // as render places it: --frames N --screenshot is render's view

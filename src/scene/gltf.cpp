@@ -617,12 +617,12 @@ class Reader {
 
     // The base colour textures of the materials the meshes use, each glTF texture made once and
     // each image decoded once (a second texture of the same image copies its texels).
-    void add_textures(Scene& scene, const EmbeddedImages& embedded, const ReferencedFiles* files) const {
+    void add_textures(Scene& scene, const EmbeddedImages& embedded, const ReferencedFiles* files, const ImageLimits& limits) const {
         std::vector<char> used(scene.materials.size(), 0);
         for (const Mesh& mesh : scene.meshes)
             if (mesh.material >= 0) used[std::size_t(mesh.material)] = 1;
         std::map<int, int> by_texture, by_image; // glTF texture or image -> index in scene.textures
-        detail::TextureBudget budget(path_);
+        detail::TextureBudget budget(path_, limits);
         for (std::size_t i = 0; i < used.size(); ++i) {
             const int t = model_.materials[i].pbrMetallicRoughness.baseColorTexture.index;
             if (!used[i] || t < 0) continue;
@@ -726,11 +726,13 @@ class Reader {
 
 } // namespace
 
-Scene load_gltf(const std::string& path, const ReadLimits& limits) {
+Scene load_gltf(const std::string& path, const ReadLimits& limits, const ImageLimits& textures) {
     const std::vector<unsigned char> bytes = read_user_file(path, limits);
     const std::filesystem::path p(path);
     const ReferencedFiles refs(&posix_file_system(), p.parent_path().string(), path, limits);
-    return parse_gltf(bytes, path, lower_extension(path) == ".glb", &refs);
+    GltfLimits gltf;
+    gltf.textures = textures;
+    return parse_gltf(bytes, path, lower_extension(path) == ".glb", &refs, gltf);
 }
 
 Scene parse_gltf(const std::vector<unsigned char>& bytes, const std::string& path, bool binary, const ReferencedFiles* files,
@@ -776,7 +778,7 @@ Scene parse_gltf(const std::vector<unsigned char>& bytes, const std::string& pat
         check_memory_for_counts(total.triangles, total.vertices, path);
         for (int m = 0; m < int(model.meshes.size()); ++m) reader.add_mesh(m, glm::mat4(1.0f), scene);
     }
-    reader.add_textures(scene, embedded, files);
+    reader.add_textures(scene, embedded, files, limits.textures);
     return scene;
 }
 

@@ -171,7 +171,7 @@ Scene read_model_from_stdin(const ReadLimits& limits) {
 
 } // namespace
 
-Scene load_scene(const std::string& spec, const ReadLimits& limits) {
+Scene load_scene(const std::string& spec, const ReadLimits& limits, const ImageLimits& textures) {
     Scene scene;
     if (spec == "sphere") {
         scene.spheres.push_back(Sphere{});
@@ -183,8 +183,8 @@ Scene load_scene(const std::string& spec, const ReadLimits& limits) {
         scene = read_model_from_stdin(limits);
     } else {
         const std::string ext = lower_extension(spec);
-        if (ext == ".obj") scene = load_obj(spec, limits);
-        else if (ext == ".gltf" || ext == ".glb") scene = load_gltf(spec, limits);
+        if (ext == ".obj") scene = load_obj(spec, limits, textures);
+        else if (ext == ".gltf" || ext == ".glb") scene = load_gltf(spec, limits, textures);
         else {
             // A missing path or a folder says so before its type is judged, without reading it.
             const FileSystem& fs = posix_file_system();

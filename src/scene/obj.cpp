@@ -647,7 +647,8 @@ namespace {
 /// The materials the meshes use, in the order of first use, into scene.materials; their map_Kd
 /// textures read through the file policy (rooted at the model's folder, as the .mtl files are)
 /// and decoded once per file. Returns each usemtl name's material index (−1: none).
-std::vector<int> add_materials(const Parser& obj, const ReferencedFiles* files, const std::string& name, Scene& scene) {
+std::vector<int> add_materials(const Parser& obj, const ReferencedFiles* files, const std::string& name, const ImageLimits& limits,
+                               Scene& scene) {
     std::vector<int> index(obj.used_materials.size(), -1);
     if (!obj.has_library() || !files) return index; // no library: usemtl names nothing glance draws
     std::vector<char> drawn(obj.used_materials.size(), 0);
@@ -655,7 +656,7 @@ std::vector<int> add_materials(const Parser& obj, const ReferencedFiles* files, 
         const std::size_t face_end = s + 1 == obj.shapes.size() ? obj.face_sizes.size() : obj.shapes[s + 1].first_face;
         if (obj.shapes[s].material >= 0 && obj.shapes[s].first_face < face_end) drawn[std::size_t(obj.shapes[s].material)] = 1;
     }
-    detail::TextureBudget budget(name);
+    detail::TextureBudget budget(name, limits);
     std::unordered_map<std::string, int> textures; // canonical path, and "clamp" -> index in scene.textures
     for (std::size_t k = 0; k < obj.used_materials.size(); ++k) {
         if (!drawn[k]) continue;
@@ -769,7 +770,7 @@ void build_meshes(const Parser& obj, const std::vector<int>& material_index, Sce
 }
 } // namespace
 
-Scene load_obj(const std::string& path, const ReadLimits& limits) {
+Scene load_obj(const std::string& path, const ReadLimits& limits, const ImageLimits& textures) {
     const ReferencedFiles files(&posix_file_system(), std::filesystem::path(path).parent_path().string(), path, limits);
     std::optional<Parser> obj;
     {
@@ -778,16 +779,16 @@ Scene load_obj(const std::string& path, const ReadLimits& limits) {
         obj->run();
     } // the text is freed before the meshes are built: the peak holds one of them, not both
     Scene scene;
-    const std::vector<int> materials = add_materials(*obj, &files, path, scene);
+    const std::vector<int> materials = add_materials(*obj, &files, path, textures, scene);
     build_meshes(*obj, materials, scene);
     return scene;
 }
 
-Scene parse_obj(std::string_view text, const std::string& path, const ReferencedFiles* files) {
+Scene parse_obj(std::string_view text, const std::string& path, const ReferencedFiles* files, const ImageLimits& textures) {
     Parser obj(text, path, files);
     obj.run();
     Scene scene;
-    const std::vector<int> materials = add_materials(obj, files, path, scene);
+    const std::vector<int> materials = add_materials(obj, files, path, textures, scene);
     build_meshes(obj, materials, scene);
     return scene;
 }

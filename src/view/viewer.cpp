@@ -345,7 +345,7 @@ void Viewer::load_dropped(const std::string& path) {
     const bool built_in = path == "sphere" || path == "torus" || path == "teapot";
     try {
         if (built_in || is_model_file(ext)) {
-            Scene scene = load_scene(path, job_.read);
+            Scene scene = load_scene(path, job_.read, settings_.film.limits);
             if (scene.bounds().radius() <= 0.0f && scene.spheres.empty()) throw Error(path + ": the model has no triangles");
             renderer_->set_scene(scene);
             job_.scene = std::move(scene);
