@@ -94,6 +94,9 @@ add_library(glance_objects OBJECT
 # glance/version.h, generated: the headers' version, installed with them.
 configure_file(cmake/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/include/glance/version.h @ONLY)
 set_target_properties(glance_objects PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+# The library's calls to its own exported functions may be inlined: GCC otherwise keeps each call
+# through the PLT in case another library interposes the symbol (clang already assumes not).
+target_compile_options(glance_objects PRIVATE $<$<CXX_COMPILER_ID:GNU>:-fno-semantic-interposition>)
 target_include_directories(glance_objects PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

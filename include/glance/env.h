@@ -16,6 +16,7 @@
 #include <glm/vec3.hpp>
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -51,12 +52,40 @@ struct EnvStats {
 
 enum class EnvRange { Hdr, Ldr };
 
+/// Where one bilinear lookup reads: the offsets of its four texels in the map's floats and the
+/// weights between them. Environment::radiance(d) is fetch(footprint(d)); a caller with many
+/// directions (a tile's mirror rays) takes every footprint first and prefetches it, so the
+/// texel fetches, which miss the cache, overlap instead of waiting one after another.
+struct EnvFootprint {
+    std::size_t t00 = 0, t10 = 0, t01 = 0, t11 = 0; ///< (x0, y0), (x1, y0), (x0, y1), (x1, y1)
+    float tx = 0.0f, ty = 0.0f;
+};
+
 class GLANCE_API Environment {
   public:
     /// Takes a lat-long map; rotate_deg turns the environment about +Y (right-handed).
     explicit Environment(Image map, float rotate_deg = 0.0f, std::string name = "environment");
 
-    glm::vec3 radiance(glm::vec3 world_dir) const; ///< bilinear lookup
+    glm::vec3 radiance(glm::vec3 world_dir) const { return fetch(footprint(world_dir)); } ///< bilinear lookup
+    /// The two halves of radiance(d): where the lookup reads, then the blend of what it reads.
+    EnvFootprint footprint(glm::vec3 world_dir) const;
+    glm::vec3 fetch(const EnvFootprint& f) const {
+        const float* p = map_.pixels.data();
+        const auto texel = [p](std::size_t t) { return glm::vec3(p[t], p[t + 1], p[t + 2]); };
+        const glm::vec3 top = texel(f.t00) * (1.0f - f.tx) + texel(f.t10) * f.tx;
+        const glm::vec3 bottom = texel(f.t01) * (1.0f - f.tx) + texel(f.t11) * f.tx;
+        return top * (1.0f - f.ty) + bottom * f.ty;
+    }
+    /// Asks the cache for a footprint's texels ahead of fetch(f) (a hint; no effect on results).
+    void prefetch(const EnvFootprint& f) const {
+#if defined(__GNUC__)
+        const float* p = map_.pixels.data();
+        __builtin_prefetch(p + f.t00), __builtin_prefetch(p + f.t10 + 2);
+        __builtin_prefetch(p + f.t01), __builtin_prefetch(p + f.t11 + 2);
+#else
+        (void)f;
+#endif
+    }
     const EnvLight& light() const { return light_; }
     const EnvStats& stats() const { return stats_; }
     /// Irradiance from everything but the light's region (so the light is not counted twice).

@@ -59,11 +59,13 @@ float fast_acos(float x) {
     const float r = std::sqrt(1.0f - ax) * p;
     return x < 0.0f ? kPi - r : r;
 }
+
+// Inlined into footprint() (an exported function is not, unless the library is built with
+// -fno-semantic-interposition; this does not depend on it).
+inline glm::vec2 uv_fast(glm::vec3 d) { return {0.5f + fast_atan2(d.z, d.x) / (2.0f * kPi), fast_acos(d.y) / kPi}; }
 } // namespace
 
-glm::vec2 direction_to_uv_fast(glm::vec3 d) {
-    return {0.5f + fast_atan2(d.z, d.x) / (2.0f * kPi), fast_acos(d.y) / kPi};
-}
+glm::vec2 direction_to_uv_fast(glm::vec3 d) { return uv_fast(d); }
 
 glm::vec3 uv_to_direction(glm::vec2 uv) {
     const float phi = (uv.x - 0.5f) * 2.0f * kPi, theta = uv.y * kPi;
@@ -118,11 +120,10 @@ glm::vec3 Environment::ambient_irradiance(glm::vec3 world_n) const {
     return sh_.irradiance(rotate_y(world_n, -rotate_rad_));
 }
 
-glm::vec3 Environment::radiance(glm::vec3 world_dir) const {
-    const glm::vec2 uv = direction_to_uv_fast(rotate_rad_ == 0.0f ? world_dir : rotate_y(world_dir, -rotate_rad_));
+EnvFootprint Environment::footprint(glm::vec3 world_dir) const {
+    const glm::vec2 uv = uv_fast(rotate_rad_ == 0.0f ? world_dir : rotate_y(world_dir, -rotate_rad_));
     const float x = uv.x * map_.width - 0.5f, y = uv.y * map_.height - 0.5f;
     const float fx = std::floor(x), fy = std::floor(y);
-    const float tx = x - fx, ty = y - fy;
     const int w = map_.width, h = map_.height;
     // u is in [0, 1], so fx is in [-1, w - 1]: a wrap by one period, without integer division
     // (three divisions were a tenth of a lookup); anything else, as NaN's index, by the modulo.
@@ -130,13 +131,8 @@ glm::vec3 Environment::radiance(glm::vec3 world_dir) const {
     const int x0 = ix >= 0 && ix < w ? ix : ix == -1 ? w - 1 : ((ix % w) + w) % w;
     const int x1 = x0 + 1 == w ? 0 : x0 + 1;
     const int y0 = std::clamp(int(fy), 0, h - 1), y1 = std::clamp(int(fy) + 1, 0, h - 1);
-    const auto texel = [&](int i, int j) {
-        const float* p = map_.at(i, j);
-        return glm::vec3(p[0], p[1], p[2]);
-    };
-    const glm::vec3 top = texel(x0, y0) * (1.0f - tx) + texel(x1, y0) * tx;
-    const glm::vec3 bottom = texel(x0, y1) * (1.0f - tx) + texel(x1, y1) * tx;
-    return top * (1.0f - ty) + bottom * ty;
+    const auto offset = [&](int i, int j) { return (std::size_t(j) * std::size_t(w) + std::size_t(i)) * 3; };
+    return {offset(x0, y0), offset(x1, y0), offset(x0, y1), offset(x1, y1), x - fx, y - fy};
 }
 
 Environment Environment::to_ldr() const {

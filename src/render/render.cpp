@@ -211,11 +211,12 @@ struct TileBuffers {
     std::vector<glm::vec3> colour;      ///< per sample
     std::vector<float> coverage;        ///< per sample: 1 where the ray hit the model
     std::vector<SampleLayers> layers;   ///< per sample, when the film has layers
+    std::vector<EnvFootprint> lookup;   ///< per sample: the texels its environment lookup reads
     TileBuffers(int spp, bool with_layers) {
         const std::size_t n = std::size_t(kTile) * kTile * std::size_t(spp);
         perm.resize(std::size_t(spp));
         primary.resize(n), position.resize(n), normal.resize(n), shadow.resize(n), shadow_of.resize(n);
-        visibility.resize(n), colour.resize(n), coverage.resize(n);
+        visibility.resize(n), colour.resize(n), coverage.resize(n), lookup.resize(n);
         if (with_layers) layers.resize(n);
     }
 };
@@ -375,20 +376,27 @@ void shade_samples(const Surfaces& surfaces, const AovInputs& aov, const Filter&
     const bool layers = !b.layers.empty(), transparent = bg.kind == Background::Kind::Transparent;
     if (surfaces.file.empty() && !filter.on && !layers && aov.aov == Aov::Shaded) {
         // The common case on its own, as tight as it was before materials, the filter and the
-        // layers: one look, every hit opaque (bench/README.md, "nothing slower").
+        // layers: one look, every hit opaque (bench/README.md, "nothing slower"). Every sample's
+        // lookup is placed and prefetched first, so the tile's texel fetches (scattered over the
+        // map by the model's curvature, and missing the cache) overlap; then each is shaded.
+        const bool env_bg = bg.kind == Background::Kind::Environment;
         for (std::size_t i = 0; i < n; ++i) {
             const RTCRayHit& rh = b.primary[i];
+            if (!is_hit(rh) && !env_bg) continue;
             const glm::vec3 dir = direction_of(rh);
+            b.lookup[i] = env.footprint(is_hit(rh) ? mirror_direction(b.normal[i], -dir) : dir);
+            env.prefetch(b.lookup[i]);
+        }
+        for (std::size_t i = 0; i < n; ++i) {
+            const RTCRayHit& rh = b.primary[i];
             if (!is_hit(rh)) {
                 b.coverage[i] = 0.0f;
-                b.colour[i] = bg.kind == Background::Kind::Environment ? env.radiance(dir)
-                              : bg.kind == Background::Kind::Colour    ? bg.colour
-                                                                       : glm::vec3(0.0f);
+                b.colour[i] = env_bg ? env.fetch(b.lookup[i]) : bg.kind == Background::Kind::Colour ? bg.colour : glm::vec3(0.0f);
                 continue;
             }
-            const glm::vec3 nrm = b.normal[i], view = -dir;
+            const glm::vec3 nrm = b.normal[i], view = -direction_of(rh);
             b.coverage[i] = 1.0f;
-            b.colour[i] = shade(surfaces.look, nrm, view, env.radiance(mirror_direction(nrm, view)), b.visibility[i]);
+            b.colour[i] = shade(surfaces.look, nrm, view, env.fetch(b.lookup[i]), b.visibility[i]);
         }
         return;
     }

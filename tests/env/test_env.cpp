@@ -12,6 +12,7 @@
 #include <optional>
 #include <limits>
 #include <numbers>
+#include <random>
 #include <set>
 
 using glance::Environment;
@@ -79,6 +80,31 @@ TEST(EnvLookup, TexelCentresAndWrapInU) {
     EXPECT_NEAR(env.radiance(centre).x, 1.0f, 1e-4);
     // At u = 0 (the −X seam) the lookup blends the last and first columns.
     EXPECT_NEAR(env.radiance(glance::uv_to_direction({0.0f, 0.25f})).x, 1.5f, 1e-3);
+}
+
+// The render places every lookup first and fetches it later (render.cpp, shade_samples): the
+// footprint must stay inside the map for any direction, wrap at the seam, and weigh in [0, 1].
+TEST(EnvLookup, FootprintsStayInsideTheMapAndWrapAtTheSeam) {
+    const Image img = map_of(7, 3, [](glm::vec3 d) { return 0.5f + 0.5f * d; });
+    const Environment env(img, 33.0f);
+    const std::size_t last = img.pixels.size() - 3; // the offset of the last texel
+    std::mt19937 rng(7);
+    std::normal_distribution<float> g;
+    for (int k = 0; k < 20000; ++k) {
+        const glm::vec3 d = k < 6 ? glm::vec3(k == 0 ? 1 : k == 1 ? -1 : 0, k == 2 ? 1 : k == 3 ? -1 : 0, k == 4 ? 1 : k == 5 ? -1 : 0)
+                                  : glm::vec3(g(rng), g(rng), g(rng));
+        const glance::EnvFootprint f = env.footprint(d);
+        for (const std::size_t t : {f.t00, f.t10, f.t01, f.t11}) {
+            ASSERT_LE(t, last) << k;
+            ASSERT_EQ(t % 3, 0u) << k;
+        }
+        ASSERT_TRUE(f.tx >= 0.0f && f.tx <= 1.0f && f.ty >= 0.0f && f.ty <= 1.0f) << k;
+        ASSERT_EQ(env.fetch(f), env.radiance(d)) << k; // the two halves are the lookup, bit for bit
+    }
+    const Environment plain(img);
+    const glance::EnvFootprint seam = plain.footprint(glance::uv_to_direction({0.01f, 0.5f}));
+    EXPECT_EQ(seam.t00 / 3 % 7, 6u); // the last column …
+    EXPECT_EQ(seam.t10 / 3 % 7, 0u); // … blended with the first
 }
 
 TEST(EnvLookup, RotationTurnsTheMapAboutY) {
