@@ -121,11 +121,29 @@ void RasterCanvas::polyline(std::span<const glm::vec2> points, glm::vec3 colour,
     const float r = 0.5f * width + 1.0f;
     const int x0 = std::max(0, int(std::floor(lo.x - r))), x1 = std::min(img_.width - 1, int(std::ceil(hi.x + r)));
     const int y0 = std::max(0, int(std::floor(lo.y - r))), y1 = std::min(img_.height - 1, int(std::ceil(hi.y + r)));
+    if (x0 > x1 || y0 > y1) return;
+    // A pixel centre farther than r from a segment's box is farther than r from the segment, where
+    // the coverage is 0 whichever segment is nearest; so each pixel looks only at the segments
+    // whose box, grown by r, holds its centre, kept per row in segment order (ties still go to
+    // the first). The result is the search over every segment's, pixel for pixel.
+    struct Box {
+        float x_lo, x_hi;
+        std::size_t segment;
+    };
+    std::vector<std::vector<Box>> rows(std::size_t(y1 - y0 + 1));
+    for (std::size_t i = 0; i + 1 < points.size(); ++i) {
+        const glm::vec2 a = glm::min(points[i], points[i + 1]) - r, b = glm::max(points[i], points[i + 1]) + r;
+        // Rows whose centre y + 0.5 lies in [a.y, b.y].
+        const int ya = std::max(y0, int(std::ceil(a.y - 0.5f))), yb = std::min(y1, int(std::floor(b.y - 0.5f)));
+        for (int y = ya; y <= yb; ++y) rows[std::size_t(y - y0)].push_back({a.x, b.x, i});
+    }
     for (int y = y0; y <= y1; ++y)
         for (int x = x0; x <= x1; ++x) {
             const glm::vec2 q(float(x) + 0.5f, float(y) + 0.5f);
             float best = 1e30f, along = 0.0f;
-            for (std::size_t i = 0; i + 1 < points.size(); ++i) {
+            for (const Box& box : rows[std::size_t(y - y0)]) {
+                if (q.x < box.x_lo || q.x > box.x_hi) continue;
+                const std::size_t i = box.segment;
                 const glm::vec2 a = points[i], d = points[i + 1] - a;
                 const float len2 = glm::dot(d, d);
                 const float t = len2 > 0.0f ? std::clamp(glm::dot(q - a, d) / len2, 0.0f, 1.0f) : 0.0f;
@@ -135,6 +153,7 @@ void RasterCanvas::polyline(std::span<const glm::vec2> points, glm::vec3 colour,
                     along = start_len[i] + t * std::sqrt(len2);
                 }
             }
+            if (best >= r) continue; // no segment near: nothing to draw
             if (dashed && std::fmod(along, kDash + kGap) > kDash) continue;
             blend(x, y, colour, std::clamp(0.5f * width + 0.5f - best, 0.0f, 1.0f));
         }
