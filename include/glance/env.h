@@ -18,6 +18,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -69,6 +70,8 @@ class GLANCE_API Environment {
     glm::vec3 radiance(glm::vec3 world_dir) const { return fetch(footprint(world_dir)); } ///< bilinear lookup
     /// The two halves of radiance(d): where the lookup reads, then the blend of what it reads.
     EnvFootprint footprint(glm::vec3 world_dir) const;
+    /// footprint() of each direction into out (as many), SIMD lanes at a time, each prefetched.
+    void footprints(std::span<const glm::vec3> world_dirs, EnvFootprint* out) const;
     glm::vec3 fetch(const EnvFootprint& f) const {
         const float* p = map_.pixels.data();
         const auto texel = [p](std::size_t t) { return glm::vec3(p[t], p[t + 1], p[t + 2]); };
@@ -106,6 +109,7 @@ class GLANCE_API Environment {
   private:
     Image map_;
     float rotate_rad_;
+    float to_map_cos_ = 1.0f, to_map_sin_ = 0.0f; ///< cos(−rotate_rad_), sin(−rotate_rad_): world → map
     std::string name_;
     EnvLight light_;
     glm::vec3 light_map_direction_{0.0f, 1.0f, 0.0f}; ///< light_.direction before the turn

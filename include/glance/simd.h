@@ -121,6 +121,18 @@ template <int N> Float<N> abs(Float<N> a) {
     for (float& e : x) e = std::abs(e);
     return Float<N>::load(x);
 }
+/// std::floor lane by lane, for |a| < 2^31 (a truncation, less one where it rounded up; NaN
+/// gives −2^31, whose int32 is the scalar cast's on x86-64): SSE2 has no rounding instruction.
+template <int N> Float<N> floor(Float<N> a) {
+    using Int = typename detail::Lanes<N>::Int;
+    const Float<N> t = Float<N>::of(__builtin_convertvector(__builtin_convertvector(a.v, Int), typename Float<N>::Vec));
+    return select(a < t, t - Float<N>(1.0f), t);
+}
+/// Lane by lane int32 of a float by truncation (as the scalar cast on x86-64, NaN included).
+template <int N> void to_int(Float<N> a, std::int32_t* out) {
+    const auto i = __builtin_convertvector(a.v, typename detail::Lanes<N>::Int);
+    std::memcpy(out, &i, sizeof i);
+}
 /// As std::min and std::max lane by lane: b < a ? b : a, and a < b ? b : a.
 template <int N> Float<N> min(Float<N> a, Float<N> b) { return select(b < a, b, a); }
 template <int N> Float<N> max(Float<N> a, Float<N> b) { return select(a < b, b, a); }

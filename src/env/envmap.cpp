@@ -2,6 +2,8 @@
 #include "glance/env.h"
 
 #include "glance/error.h"
+#include "glance/fresnel.h"
+#include "glance/simd.h"
 #include "light_search.h"
 
 #include <glm/glm.hpp>
@@ -39,30 +41,51 @@ glm::vec2 direction_to_uv(glm::vec3 d) {
 }
 
 namespace {
+// Written once for a float and for a batch of them (simd::Float: select for the branches), lane
+// for lane the same bits.
+using fresnel::select;
+
 // atan(x) on [−1, 1]: odd minimax polynomial, |error| < 1e-5 rad (the classic 11th-order fit,
 // e.g. in N. Hughes' and in A. Fog's notes on fast math); extended to atan2 by octant folding.
-float fast_atan2(float y, float x) {
-    const float ax = std::abs(x), ay = std::abs(y);
-    const float hi = std::max(ax, ay), lo = std::min(ax, ay);
-    const float t = hi > 0.0f ? lo / hi : 0.0f, t2 = t * t;
-    float a = t * (0.99997726f + t2 * (-0.33262347f + t2 * (0.19354346f + t2 * (-0.11643287f + t2 * (0.05265332f + t2 * -0.01172120f)))));
-    if (ay > ax) a = 0.5f * kPi - a;
-    if (x < 0.0f) a = kPi - a;
-    return y < 0.0f ? -a : a;
+template <class T> T fast_atan2(T y, T x) {
+    using std::abs, std::max, std::min;
+    const T ax = abs(x), ay = abs(y);
+    const T hi = max(ax, ay), lo = min(ax, ay);
+    const T t = select(hi > T(0.0f), lo / hi, T(0.0f)), t2 = t * t;
+    T a = t * (T(0.99997726f) + t2 * (T(-0.33262347f) + t2 * (T(0.19354346f) + t2 * (T(-0.11643287f) +
+              t2 * (T(0.05265332f) + t2 * T(-0.01172120f))))));
+    a = select(ay > ax, T(0.5f * kPi) - a, a);
+    a = select(x < T(0.0f), T(kPi) - a, a);
+    return select(y < T(0.0f), -a, a);
 }
 // acos(x): Abramowitz & Stegun 4.4.46, sqrt(1 − x) · P7(x) on [0, 1], |error| ≤ 2e-8 rad;
 // acos(−x) = π − acos(x).
-float fast_acos(float x) {
-    const float ax = std::min(std::abs(x), 1.0f);
-    const float p = 1.5707963050f + ax * (-0.2145988016f + ax * (0.0889789874f + ax * (-0.0501743046f + ax * (0.0308918810f +
-                    ax * (-0.0170881256f + ax * (0.0066700901f + ax * -0.0012624911f))))));
-    const float r = std::sqrt(1.0f - ax) * p;
-    return x < 0.0f ? kPi - r : r;
+template <class T> T fast_acos(T x) {
+    using std::abs, std::min, std::sqrt;
+    const T ax = min(abs(x), T(1.0f));
+    const T p = T(1.5707963050f) + ax * (T(-0.2145988016f) + ax * (T(0.0889789874f) + ax * (T(-0.0501743046f) +
+                ax * (T(0.0308918810f) + ax * (T(-0.0170881256f) + ax * (T(0.0066700901f) + ax * T(-0.0012624911f)))))));
+    const T r = sqrt(T(1.0f) - ax) * p;
+    return select(x < T(0.0f), T(kPi) - r, r);
+}
+// Texel coordinates (u W − ½, v H − ½) of a direction, the lookup's first half.
+template <class T> void texel_coordinates(T x, T y, T z, int w, int h, T& tx, T& ty) {
+    tx = (T(0.5f) + fast_atan2(z, x) / T(2.0f * kPi)) * T(float(w)) - T(0.5f);
+    ty = fast_acos(y) / T(kPi) * T(float(h)) - T(0.5f);
 }
 
-// Inlined into footprint() (an exported function is not, unless the library is built with
-// -fno-semantic-interposition; this does not depend on it).
 inline glm::vec2 uv_fast(glm::vec3 d) { return {0.5f + fast_atan2(d.z, d.x) / (2.0f * kPi), fast_acos(d.y) / kPi}; }
+
+// The lookup's second half: the four texels about (x, y) = (fx + tx, fy + ty) and the weights.
+EnvFootprint place(float x, float y, float fx, float fy, int ix, int iy, int w, int h) {
+    // u is in [0, 1], so ix is in [-1, w - 1]: a wrap by one period, without integer division
+    // (three divisions were a tenth of a lookup); anything else, as NaN's index, by the modulo.
+    const int x0 = ix >= 0 && ix < w ? ix : ix == -1 ? w - 1 : ((ix % w) + w) % w;
+    const int x1 = x0 + 1 == w ? 0 : x0 + 1;
+    const int y0 = std::clamp(iy, 0, h - 1), y1 = std::clamp(iy + 1, 0, h - 1);
+    const auto offset = [&](int i, int j) { return (std::size_t(j) * std::size_t(w) + std::size_t(i)) * 3; };
+    return {offset(x0, y0), offset(x1, y0), offset(x0, y1), offset(x1, y1), x - fx, y - fy};
+}
 } // namespace
 
 glm::vec2 direction_to_uv_fast(glm::vec3 d) { return uv_fast(d); }
@@ -90,6 +113,7 @@ Environment::Environment(Image map, float rotate_deg, std::string name)
     : map_(std::move(map)), rotate_rad_(radians(std::fmod(rotate_deg, 360.0f))), name_(std::move(name)) {
     if (map_.empty()) throw Error(name_ + ": empty environment map");
     if (!std::isfinite(rotate_deg)) throw Error("env rotation", "must be a finite number of degrees");
+    to_map_cos_ = std::cos(-rotate_rad_), to_map_sin_ = std::sin(-rotate_rad_);
     if (map_.channels != 3) { // drop alpha: an environment is radiance only
         Image rgb(map_.width, map_.height, 3);
         for (std::size_t i = 0, n = std::size_t(map_.width) * map_.height; i < n; ++i)
@@ -111,6 +135,7 @@ Environment Environment::rotated(float rotate_deg) const {
     if (!std::isfinite(rotate_deg)) throw Error("env rotation", "must be a finite number of degrees");
     Environment out = *this;
     out.rotate_rad_ = radians(std::fmod(rotate_deg, 360.0f)); // as the constructor
+    out.to_map_cos_ = std::cos(-out.rotate_rad_), out.to_map_sin_ = std::sin(-out.rotate_rad_);
     out.light_.direction = rotate_y(light_map_direction_, out.rotate_rad_);
     return out;
 }
@@ -121,18 +146,40 @@ glm::vec3 Environment::ambient_irradiance(glm::vec3 world_n) const {
 }
 
 EnvFootprint Environment::footprint(glm::vec3 world_dir) const {
-    const glm::vec2 uv = uv_fast(rotate_rad_ == 0.0f ? world_dir : rotate_y(world_dir, -rotate_rad_));
-    const float x = uv.x * map_.width - 0.5f, y = uv.y * map_.height - 0.5f;
+    const glm::vec3 d = rotate_rad_ == 0.0f ? world_dir : glance::rotate_y(world_dir, to_map_cos_, to_map_sin_);
+    float x, y;
+    texel_coordinates(d.x, d.y, d.z, map_.width, map_.height, x, y);
     const float fx = std::floor(x), fy = std::floor(y);
+    return place(x, y, fx, fy, int(fx), int(fy), map_.width, map_.height);
+}
+
+void Environment::footprints(std::span<const glm::vec3> world_dirs, EnvFootprint* out) const {
+    using F = simd::Float<simd::kNativeLanes>;
+    constexpr int N = F::size;
+    const std::size_t n = world_dirs.size(), whole = n - n % N;
     const int w = map_.width, h = map_.height;
-    // u is in [0, 1], so fx is in [-1, w - 1]: a wrap by one period, without integer division
-    // (three divisions were a tenth of a lookup); anything else, as NaN's index, by the modulo.
-    const int ix = int(fx);
-    const int x0 = ix >= 0 && ix < w ? ix : ix == -1 ? w - 1 : ((ix % w) + w) % w;
-    const int x1 = x0 + 1 == w ? 0 : x0 + 1;
-    const int y0 = std::clamp(int(fy), 0, h - 1), y1 = std::clamp(int(fy) + 1, 0, h - 1);
-    const auto offset = [&](int i, int j) { return (std::size_t(j) * std::size_t(w) + std::size_t(i)) * 3; };
-    return {offset(x0, y0), offset(x1, y0), offset(x0, y1), offset(x1, y1), x - fx, y - fy};
+    for (std::size_t i = 0; i < whole; i += N) {
+        float dx[N], dy[N], dz[N];
+        for (int k = 0; k < N; ++k) {
+            const glm::vec3 d = rotate_rad_ == 0.0f ? world_dirs[i + k] : glance::rotate_y(world_dirs[i + k], to_map_cos_, to_map_sin_);
+            dx[k] = d.x, dy[k] = d.y, dz[k] = d.z;
+        }
+        F x, y;
+        texel_coordinates(F::load(dx), F::load(dy), F::load(dz), w, h, x, y);
+        const F fx = floor(x), fy = floor(y);
+        float xs[N], ys[N], fxs[N], fys[N];
+        std::int32_t ix[N], iy[N];
+        x.store(xs), y.store(ys), fx.store(fxs), fy.store(fys);
+        to_int(fx, ix), to_int(fy, iy);
+        for (int k = 0; k < N; ++k) {
+            out[i + k] = place(xs[k], ys[k], fxs[k], fys[k], ix[k], iy[k], w, h);
+            prefetch(out[i + k]);
+        }
+    }
+    for (std::size_t i = whole; i < n; ++i) {
+        out[i] = footprint(world_dirs[i]);
+        prefetch(out[i]);
+    }
 }
 
 Environment Environment::to_ldr() const {

@@ -211,12 +211,13 @@ struct TileBuffers {
     std::vector<glm::vec3> colour;      ///< per sample
     std::vector<float> coverage;        ///< per sample: 1 where the ray hit the model
     std::vector<SampleLayers> layers;   ///< per sample, when the film has layers
-    std::vector<EnvFootprint> lookup;   ///< per sample: the texels its environment lookup reads
+    std::vector<glm::vec3> lookup_dir;  ///< per sample: the direction its environment lookup takes
+    std::vector<EnvFootprint> lookup;   ///< per sample: the texels that lookup reads
     TileBuffers(int spp, bool with_layers) {
         const std::size_t n = std::size_t(kTile) * kTile * std::size_t(spp);
         perm.resize(std::size_t(spp));
         primary.resize(n), position.resize(n), normal.resize(n), shadow.resize(n), shadow_of.resize(n);
-        visibility.resize(n), colour.resize(n), coverage.resize(n), lookup.resize(n);
+        visibility.resize(n), colour.resize(n), coverage.resize(n), lookup_dir.resize(n), lookup.resize(n);
         if (with_layers) layers.resize(n);
     }
 };
@@ -382,11 +383,10 @@ void shade_samples(const Surfaces& surfaces, const AovInputs& aov, const Filter&
         const bool env_bg = bg.kind == Background::Kind::Environment;
         for (std::size_t i = 0; i < n; ++i) {
             const RTCRayHit& rh = b.primary[i];
-            if (!is_hit(rh) && !env_bg) continue;
             const glm::vec3 dir = direction_of(rh);
-            b.lookup[i] = env.footprint(is_hit(rh) ? mirror_direction(b.normal[i], -dir) : dir);
-            env.prefetch(b.lookup[i]);
+            b.lookup_dir[i] = is_hit(rh) ? mirror_direction(b.normal[i], -dir) : dir; // unused for a plain background
         }
+        env.footprints(std::span(b.lookup_dir.data(), n), b.lookup.data());
         for (std::size_t i = 0; i < n; ++i) {
             const RTCRayHit& rh = b.primary[i];
             if (!is_hit(rh)) {

@@ -9,6 +9,7 @@
 #include <tbb/task_arena.h>
 
 #include <cmath>
+#include <cstring>
 #include <optional>
 #include <limits>
 #include <numbers>
@@ -105,6 +106,30 @@ TEST(EnvLookup, FootprintsStayInsideTheMapAndWrapAtTheSeam) {
     const glance::EnvFootprint seam = plain.footprint(glance::uv_to_direction({0.01f, 0.5f}));
     EXPECT_EQ(seam.t00 / 3 % 7, 6u); // the last column …
     EXPECT_EQ(seam.t10 / 3 % 7, 0u); // … blended with the first
+}
+
+// The batch (SIMD lanes, render.cpp's path) and the scalar lookup are one definition: the same
+// footprint bit for bit, for odd directions too, with and without a turn, any count.
+TEST(EnvLookup, BatchFootprintsAreTheScalarOnesBitForBit) {
+    const Image img = map_of(64, 32, [](glm::vec3 d) { return 0.5f + 0.5f * d; });
+    const float inf = std::numeric_limits<float>::infinity(), nan = std::numeric_limits<float>::quiet_NaN();
+    std::vector<glm::vec3> dirs = {{0, 0, 0}, {1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1},
+                                   {-1, 0, -0.0f}, {-1, 0, 1e-30f}, {nan, 0, 0}, {0, nan, 1}, {inf, 1, 0}, {inf, inf, -inf}, {1e30f, -1e30f, 3}};
+    std::mt19937 rng(11);
+    std::normal_distribution<float> g;
+    while (dirs.size() < 1003) dirs.push_back(glm::normalize(glm::vec3(g(rng), g(rng), g(rng))));
+    const auto same = [](const glance::EnvFootprint& a, const glance::EnvFootprint& b) {
+        return a.t00 == b.t00 && a.t10 == b.t10 && a.t01 == b.t01 && a.t11 == b.t11 &&
+               std::memcmp(&a.tx, &b.tx, sizeof(float)) == 0 && std::memcmp(&a.ty, &b.ty, sizeof(float)) == 0;
+    };
+    for (const float deg : {0.0f, 41.0f, -170.0f}) {
+        const Environment env(img, deg);
+        for (const std::size_t count : {dirs.size(), std::size_t(3), std::size_t(0)}) {
+            std::vector<glance::EnvFootprint> batch(count);
+            env.footprints(std::span(dirs.data(), count), batch.data());
+            for (std::size_t i = 0; i < count; ++i) ASSERT_TRUE(same(batch[i], env.footprint(dirs[i]))) << deg << " " << i;
+        }
+    }
 }
 
 TEST(EnvLookup, RotationTurnsTheMapAboutY) {
