@@ -133,8 +133,10 @@ void RasterCanvas::polyline(std::span<const glm::vec2> points, glm::vec3 colour,
     std::vector<std::vector<Box>> rows(std::size_t(y1 - y0 + 1));
     for (std::size_t i = 0; i + 1 < points.size(); ++i) {
         const glm::vec2 a = glm::min(points[i], points[i + 1]) - r, b = glm::max(points[i], points[i + 1]) + r;
-        // Rows whose centre y + 0.5 lies in [a.y, b.y].
-        const int ya = std::max(y0, int(std::ceil(a.y - 0.5f))), yb = std::min(y1, int(std::floor(b.y - 0.5f)));
+        // Rows whose centre y + 0.5 lies in [a.y, b.y] (none for a NaN), clamped before the casts.
+        const float ya_f = std::ceil(a.y - 0.5f), yb_f = std::floor(b.y - 0.5f);
+        if (!(ya_f <= yb_f) || yb_f < float(y0) || ya_f > float(y1)) continue;
+        const int ya = int(std::max(ya_f, float(y0))), yb = int(std::min(yb_f, float(y1)));
         for (int y = ya; y <= yb; ++y) rows[std::size_t(y - y0)].push_back({a.x, b.x, i});
     }
     for (int y = y0; y <= y1; ++y)
