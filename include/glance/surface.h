@@ -30,6 +30,9 @@ struct ResolvedSurface {
     /// Whether the base colour changes per hit (a texture or vertex colours): only then are kd,
     /// ks and the Fresnel F0 made again at each hit.
     bool varies(bool vertex_colours) const { return texture != nullptr || vertex_colours; }
+    /// The coverage of a hit whose base alpha is alpha: glTF MASK's cut (1 at or above the
+    /// cutoff, else 0; §3.9.4), or alpha itself.
+    float coverage(float alpha) const { return alpha_cutoff ? (alpha >= *alpha_cutoff ? 1.0f : 0.0f) : alpha; }
 };
 
 /// Every material of the scene (index = Scene::materials' index). Throws glance::Error naming the

@@ -238,6 +238,16 @@ RTCRay make_ray(glm::vec3 o, glm::vec3 d) {
 glm::vec3 direction_of(const RTCRayHit& rh) { return {rh.ray.dir_x, rh.ray.dir_y, rh.ray.dir_z}; }
 bool is_hit(const RTCRayHit& rh) { return rh.hit.geomID != RTC_INVALID_GEOMETRY_ID; }
 
+// A vertex attribute at a hit on a mesh's triangle, from Embree's barycentrics (u, v).
+template <class T> T interpolate(const std::vector<T>& attribute, const Mesh& m, const RTCHit& hit) {
+    const std::uint32_t* tri = &m.indices[std::size_t(hit.primID) * 3];
+    return (1.0f - hit.u - hit.v) * attribute[tri[0]] + hit.u * attribute[tri[1]] + hit.v * attribute[tri[2]];
+}
+// The texture coordinates at a hit: (0, 0) on a mesh without them (or a library-built one with fewer).
+glm::vec2 uv_at(const Mesh& m, const RTCHit& hit) {
+    return m.uvs.size() != m.positions.size() ? glm::vec2(0.0f) : interpolate(m.uvs, m, hit);
+}
+
 // Step 1: the primary rays of a tile, spp per pixel in pixel order; returns how many.
 std::size_t camera_rays(const CameraFrame& cam, const Tile& t, int spp, TileBuffers& b) {
     std::size_t n = 0;
@@ -270,12 +280,9 @@ void shading_normals(const Scene& scene, glm::vec3 origin, std::size_t n, TileBu
         glm::vec3 nrm;
         if (rh.hit.geomID < scene.meshes.size()) {
             const Mesh& m = scene.meshes[rh.hit.geomID];
-            const std::uint32_t* tri = &m.indices[std::size_t(rh.hit.primID) * 3];
-            const float w0 = 1.0f - rh.hit.u - rh.hit.v;
-            nrm = w0 * m.normals[tri[0]] + rh.hit.u * m.normals[tri[1]] + rh.hit.v * m.normals[tri[2]];
+            nrm = interpolate(m.normals, m, rh.hit);
             if (layers) {
-                b.layers[i].uv = m.uvs.size() != m.positions.size() ? glm::vec2(0.0f)
-                                                                    : w0 * m.uvs[tri[0]] + rh.hit.u * m.uvs[tri[1]] + rh.hit.v * m.uvs[tri[2]];
+                b.layers[i].uv = uv_at(m, rh.hit);
                 b.layers[i].material = float(m.material + 1);
             }
         } else {
@@ -352,18 +359,12 @@ struct Surfaces {
         const ResolvedSurface& s = file[std::size_t(m.material)];
         const bool colours = m.colours.size() == m.positions.size(); // a library-built mesh may hold fewer
         if (!s.varies(colours)) {
-            opacity = s.alpha_cutoff ? (s.base_factor.w >= *s.alpha_cutoff ? 1.0f : 0.0f) : s.base_factor.w;
+            opacity = s.coverage(s.base_factor.w);
             return s.shading;
         }
-        const std::uint32_t* tri = &m.indices[std::size_t(rh.hit.primID) * 3];
-        const float w0 = 1.0f - rh.hit.u - rh.hit.v;
         glm::vec4 base = s.base_factor;
-        if (s.texture) {
-            const glm::vec2 uv = m.uvs.size() != m.positions.size() ? glm::vec2(0.0f)
-                                                                     : w0 * m.uvs[tri[0]] + rh.hit.u * m.uvs[tri[1]] + rh.hit.v * m.uvs[tri[2]];
-            base *= sample(*s.texture, uv);
-        }
-        if (colours) base *= w0 * m.colours[tri[0]] + rh.hit.u * m.colours[tri[1]] + rh.hit.v * m.colours[tri[2]];
+        if (s.texture) base *= sample(*s.texture, uv_at(m, rh.hit));
+        if (colours) base *= interpolate(m.colours, m, rh.hit);
         scratch = s.shading;
         shade_inputs_at(s, base, scratch, opacity);
         return scratch;

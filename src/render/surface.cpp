@@ -131,8 +131,7 @@ std::vector<ResolvedSurface> resolve_surfaces(const Scene& scene, const Look& lo
 }
 
 void shade_inputs_at(const ResolvedSurface& s, glm::vec4 base, ShadingInputs& out, float& opacity) {
-    opacity = s.alpha_from_colour ? base.w : s.base_factor.w;
-    if (s.alpha_cutoff) opacity = opacity >= *s.alpha_cutoff ? 1.0f : 0.0f;
+    opacity = s.coverage(s.alpha_from_colour ? base.w : s.base_factor.w);
     const glm::vec3 colour = glm::clamp(glm::vec3(base), glm::vec3(0.0f), glm::vec3(1.0f));
     if (!s.keep_kd) out.kd = s.gltf ? colour * (1.0f - s.metallic) : colour;
     if (!s.gltf) return; // OBJ: ks and the Fresnel surface do not depend on the colour

@@ -1,5 +1,7 @@
 // The layers rendered beside the beauty (Film::layers, --aov): their identities (the beauty is
 // the sum of the two light layers) and, on the analytic sphere, their closed forms.
+#include "sphere_view.h"
+
 #include <glance/error.h>
 #include <glance/fresnel.h>
 #include <glance/render.h>
@@ -40,17 +42,14 @@ struct Hit {
     double t = 0, cos_i = 0;
 };
 Hit closed_form(int px, int py) {
-    const double tan_half = std::tan(0.5 * kFov * kPiD / 180.0);
-    const double sx = (2.0 * (px + 0.5) / kSize - 1.0) * tan_half, sy = (1.0 - 2.0 * (py + 0.5) / kSize) * tan_half;
-    const glm::dvec3 o(0, 0, kDistance), d = glm::normalize(glm::dvec3(sx, sy, -1.0));
-    const double b = glm::dot(o, d), disc = b * b - (glm::dot(o, o) - 1.0);
+    const test::SphereView v = test::sphere_view(px, py, kSize, kFov, kDistance);
     Hit h;
-    h.edge = std::abs(std::sqrt(std::max(0.0, glm::dot(o, o) - b * b)) - 1.0) < 0.05;
-    if (disc <= 0) return h;
+    h.edge = std::abs(v.impact - 1.0) < 0.05;
+    if (!v.hit) return h;
     h.hit = true;
-    h.t = -b - std::sqrt(disc);
-    h.p = h.n = o + h.t * d;
-    h.cos_i = glm::dot(h.n, -d);
+    h.t = v.t;
+    h.p = h.n = v.point();
+    h.cos_i = glm::dot(h.n, -v.dir);
     return h;
 }
 } // namespace

@@ -2,6 +2,8 @@
 // form on the analytic sphere, written here from the conventions of docs/FRESNEL.md alone: the
 // camera basis projected per ray, s = normalize(N × V), Malus's law on each part, R_s and R_p in
 // Hecht's angle form.
+#include "sphere_view.h"
+
 #include <glance/error.h>
 #include <glance/fresnel.h>
 #include <glance/render.h>
@@ -65,15 +67,12 @@ struct PixelGeometry {
     double cos_i = 0, cos_alpha = 0; ///< N·V, and the filter axis · s for the given angle
 };
 PixelGeometry geometry(int px, int py, double deg) {
-    const double tan_half = std::tan(0.5 * kFov * kPiD / 180.0);
-    const double sx = (2.0 * (px + 0.5) / kSize - 1.0) * tan_half, sy = (1.0 - 2.0 * (py + 0.5) / kSize) * tan_half;
-    const glm::dvec3 o(0, 0, kDistance), d = glm::normalize(glm::dvec3(sx, sy, -1.0));
-    const double b = glm::dot(o, d), disc = b * b - (glm::dot(o, o) - 1.0);
+    const test::SphereView view = test::sphere_view(px, py, kSize, kFov, kDistance);
     PixelGeometry g;
-    g.silhouette = std::abs(std::sqrt(std::max(0.0, glm::dot(o, o) - b * b)) - 1.0) < 0.03;
-    if (disc <= 0) return g;
+    g.silhouette = std::abs(view.impact - 1.0) < 0.03;
+    if (!view.hit) return g;
     g.hit = true;
-    const glm::dvec3 n = o + (-b - std::sqrt(disc)) * d, v = -d;
+    const glm::dvec3 n = view.point(), v = -view.dir;
     g.cos_i = glm::dot(n, v);
     const glm::dvec3 right(1, 0, 0), up(0, 1, 0);
     const glm::dvec3 r = glm::normalize(right - glm::dot(right, v) * v);
