@@ -201,6 +201,10 @@ struct SampleLayers {
 };
 
 // Per-task buffers, one entry per sample of a tile: nothing is allocated per pixel.
+// Environment lookups are placed and prefetched this many samples ahead of their shading: a
+// 16 × 16 tile at 1 spp, about 13 KB of buffers.
+constexpr std::size_t kLookupBlock = 256;
+
 struct TileBuffers {
     std::vector<int> perm;
     std::vector<RTCRayHit> primary;
@@ -211,13 +215,13 @@ struct TileBuffers {
     std::vector<glm::vec3> colour;      ///< per sample
     std::vector<float> coverage;        ///< per sample: 1 where the ray hit the model
     std::vector<SampleLayers> layers;   ///< per sample, when the film has layers
-    std::vector<glm::vec3> lookup_dir;  ///< per sample: the direction its environment lookup takes
-    std::vector<EnvFootprint> lookup;   ///< per sample: the texels that lookup reads
+    std::vector<glm::vec3> lookup_dir;  ///< per sample of a block: the direction its environment lookup takes
+    std::vector<EnvFootprint> lookup;   ///< per sample of a block: the texels that lookup reads
     TileBuffers(int spp, bool with_layers) {
         const std::size_t n = std::size_t(kTile) * kTile * std::size_t(spp);
         perm.resize(std::size_t(spp));
         primary.resize(n), position.resize(n), normal.resize(n), shadow.resize(n), shadow_of.resize(n);
-        visibility.resize(n), colour.resize(n), coverage.resize(n), lookup_dir.resize(n), lookup.resize(n);
+        visibility.resize(n), colour.resize(n), coverage.resize(n), lookup_dir.resize(kLookupBlock), lookup.resize(kLookupBlock);
         if (with_layers) layers.resize(n);
     }
 };
@@ -381,23 +385,28 @@ void shade_samples(const Surfaces& surfaces, const AovInputs& aov, const Filter&
         // layers: one look, every hit opaque (bench/README.md, "nothing slower"). Every sample's
         // lookup is placed and prefetched first, so the tile's texel fetches (scattered over the
         // map by the model's curvature, and missing the cache) overlap; then each is shaded.
+        // In blocks of kLookupBlock samples, so the two buffers stay small whatever the spp.
         const bool env_bg = bg.kind == Background::Kind::Environment;
-        for (std::size_t i = 0; i < n; ++i) {
-            const RTCRayHit& rh = b.primary[i];
-            const glm::vec3 dir = direction_of(rh);
-            b.lookup_dir[i] = is_hit(rh) ? mirror_direction(b.normal[i], -dir) : dir; // unused for a plain background
-        }
-        env.footprints(std::span(b.lookup_dir.data(), n), b.lookup.data());
-        for (std::size_t i = 0; i < n; ++i) {
-            const RTCRayHit& rh = b.primary[i];
-            if (!is_hit(rh)) {
-                b.coverage[i] = 0.0f;
-                b.colour[i] = env_bg ? env.fetch(b.lookup[i]) : bg.kind == Background::Kind::Colour ? bg.colour : glm::vec3(0.0f);
-                continue;
+        for (std::size_t begin = 0; begin < n; begin += kLookupBlock) {
+            const std::size_t count = std::min(kLookupBlock, n - begin);
+            for (std::size_t k = 0; k < count; ++k) {
+                const RTCRayHit& rh = b.primary[begin + k];
+                const glm::vec3 dir = direction_of(rh);
+                b.lookup_dir[k] = is_hit(rh) ? mirror_direction(b.normal[begin + k], -dir) : dir; // unused for a plain background
             }
-            const glm::vec3 nrm = b.normal[i], view = -direction_of(rh);
-            b.coverage[i] = 1.0f;
-            b.colour[i] = shade(surfaces.look, nrm, view, env.fetch(b.lookup[i]), b.visibility[i]);
+            env.footprints(std::span(b.lookup_dir.data(), count), b.lookup.data());
+            for (std::size_t k = 0; k < count; ++k) {
+                const std::size_t i = begin + k;
+                const RTCRayHit& rh = b.primary[i];
+                if (!is_hit(rh)) {
+                    b.coverage[i] = 0.0f;
+                    b.colour[i] = env_bg ? env.fetch(b.lookup[k]) : bg.kind == Background::Kind::Colour ? bg.colour : glm::vec3(0.0f);
+                    continue;
+                }
+                const glm::vec3 nrm = b.normal[i], view = -direction_of(rh);
+                b.coverage[i] = 1.0f;
+                b.colour[i] = shade(surfaces.look, nrm, view, env.fetch(b.lookup[k]), b.visibility[i]);
+            }
         }
         return;
     }
