@@ -11,7 +11,7 @@ Fresnel forms of glance/fresnel.h vectorised over numpy arrays, the environment,
 the renderer, with the command line's options, defaults and checks.
 """
 from . import _glance
-from ._glance import Environment, Scene, render, write_image, __version__
+from ._glance import Environment, Scene, render, render_layers, write_image, __version__
 from . import fresnel
 
-__all__ = ["Environment", "Scene", "render", "write_image", "fresnel", "__version__"]
+__all__ = ["Environment", "Scene", "render", "render_layers", "write_image", "fresnel", "__version__"]

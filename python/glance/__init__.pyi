@@ -53,4 +53,10 @@ def render(
     max_side: int = ...,
     max_pixels: int = ...,
 ) -> npt.NDArray[np.float32]: ...
+def render_layers(
+    scene: Scene,
+    env: Environment,
+    layers: str | Sequence[str],
+    **options: Any,
+) -> dict[str, npt.NDArray[np.float32]]: ...
 def write_image(path: str, image: npt.ArrayLike, exposure: float = 0.0, tonemap: Literal["aces", "reinhard", "none"] = "aces") -> None: ...

@@ -285,14 +285,17 @@ glance::cli::RenderArgs render_args(const py::kwargs& options) {
     return a;
 }
 
-py::array_t<float> render(const glance::Scene& scene, const glance::Environment& env, const py::kwargs& options) {
-    const glance::cli::RenderArgs args = render_args(options);
+/// render() and render_layers(): the options as the command line parses them, the render on its
+/// own thread (Ctrl-C cancels), a glance::Error as ValueError.
+glance::RenderedLayers run_render(const glance::Scene& scene, const glance::Environment& env,
+                                  const glance::cli::RenderArgs& args, std::vector<glance::Layer>* layers = nullptr) {
     if (args.backend != "cpu" && args.backend != "gl")
         throw py::value_error("backend: '" + args.backend + "' is not cpu or gl");
     std::unique_ptr<glance::ValidSettings> settings;
     glance::cli::RenderJob job;
     try {
         job = glance::cli::parse_render_args(args);
+        if (layers) *layers = job.settings.film.layers;
         settings = std::make_unique<glance::ValidSettings>(job.settings);
         glance::cli::place_camera(*settings, job, scene);
     } catch (const glance::Error& e) {
@@ -300,7 +303,7 @@ py::array_t<float> render(const glance::Scene& scene, const glance::Environment&
     }
     std::atomic<bool> cancel{false};
     settings->set_cancel(&cancel);
-    glance::Image image;
+    glance::RenderedLayers out;
     std::exception_ptr failure;
     {
         // The render on its own thread, this one waiting without the GIL and taking it back every
@@ -310,10 +313,10 @@ py::array_t<float> render(const glance::Scene& scene, const glance::Environment&
         std::thread worker([&] {
             try {
                 if (args.backend == "gl") {
-                    image = glance::render_gl(scene, env, *settings); // headless EGL (glance/gl.h)
+                    out.beauty = glance::render_gl(scene, env, *settings); // headless EGL (glance/gl.h)
                 } else {
                     const glance::SceneAccel accel(scene, job.settings.runtime.threads);
-                    image = glance::render(accel, env, *settings);
+                    out = glance::render_layers(accel, env, *settings);
                 }
             } catch (...) {
                 failure = std::current_exception();
@@ -338,7 +341,37 @@ py::array_t<float> render(const glance::Scene& scene, const glance::Environment&
             throw py::value_error(python_message(e.what()));
         }
     }
-    return image_array(image);
+    return out;
+}
+
+py::array_t<float> render(const glance::Scene& scene, const glance::Environment& env, const py::kwargs& options) {
+    return image_array(run_render(scene, env, render_args(options)).beauty);
+}
+
+/// The beauty and the named layers of `glance render --aov` (docs/AOV.md), as arrays by name.
+py::dict render_layers(const glance::Scene& scene, const glance::Environment& env, const py::object& layers,
+                       const py::kwargs& options) {
+    glance::cli::RenderArgs args = render_args(options);
+    std::string names;
+    if (py::isinstance<py::str>(layers)) {
+        names = layers.cast<std::string>();
+    } else if (py::isinstance<py::sequence>(layers)) {
+        for (const py::handle item : layers.cast<py::sequence>()) {
+            if (!py::isinstance<py::str>(item)) throw py::value_error("layers: every item must be a layer's name");
+            names += (names.empty() ? "" : ",") + item.cast<std::string>();
+        }
+    } else {
+        throw py::value_error("layers: a layer's name or a sequence of them");
+    }
+    args.aov = names;
+    if (args.backend == "gl") throw py::value_error("layers: the gl backend renders the beauty only; use backend='cpu'");
+    std::vector<glance::Layer> order;
+    const glance::RenderedLayers out = run_render(scene, env, args, &order);
+    py::dict result;
+    result["beauty"] = image_array(out.beauty);
+    for (std::size_t i = 0; i < out.layers.size(); ++i)
+        result[py::str(std::string(glance::layer_info(order[i]).name))] = image_array(out.layers[i]);
+    return result;
 }
 
 glance::Image image_of(const py::array_t<float, py::array::c_style | py::array::forcecast>& a) {
@@ -439,6 +472,11 @@ PYBIND11_MODULE(_glance, m) {
         "The model, the map's range and rotation, and the exposure and tone map belong to Scene.load, "
         "Environment.load and write_image.\n"
         "The GIL is released while rendering; Ctrl-C raises KeyboardInterrupt.");
+    m.def("render_layers", &render_layers, "scene"_a, "env"_a, "layers"_a,
+          "render_layers(scene, env, layers, **options) -> dict of float32 H x W x C arrays: 'beauty' (as render() "
+          "returns it) and each layer named in layers (a name or a sequence of them, as `glance render --aov`: "
+          "fresnel, fresnel_s, fresnel_p, mirror, blinn_phong, normal, position, depth, light_visibility, uv, "
+          "material_id, alpha; docs/AOV.md), C its channels. Options as render()'s; the cpu backend only.");
     m.def(
         "write_image",
         [](const std::string& path, const py::array_t<float, py::array::c_style | py::array::forcecast>& a,

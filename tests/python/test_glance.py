@@ -197,6 +197,31 @@ def test_gl_backend_equals_the_cli_gl_backend():
     assert np.mean(np.abs(img - cpu)) < 0.02 * np.mean(cpu)  # the two backends agree (tests/gl proves it closely)
 
 
+def test_render_layers_are_the_beauty_and_their_closed_forms():
+    scene, env = glance.Scene.load("sphere"), glance.Environment.load("default")
+    opts = dict(size=(33, 33), spp=1, blend="exact", ior=1.5)
+    out = glance.render_layers(scene, env, ["fresnel", "mirror", "blinn_phong", "normal", "depth", "alpha"], **opts)
+    assert list(out) == ["beauty", "fresnel", "mirror", "blinn_phong", "normal", "depth", "alpha"]
+    assert np.array_equal(out["beauty"], glance.render(scene, env, **opts))  # the same render
+    assert out["fresnel"].shape == (33, 33, 3) and out["depth"].shape == (33, 33, 1) and out["alpha"].shape == (33, 33, 1)
+    hit = out["alpha"][..., 0] > 0.5
+    assert 200 < hit.sum() < 33 * 33  # the sphere fills some of the frame, not all of it
+    # beauty = (1 - F) Blinn-Phong + F Env(r) on the model (the background is the map's): the two layers sum to it
+    assert np.allclose((out["mirror"] + out["blinn_phong"])[hit], out["beauty"][hit], rtol=1e-5, atol=1e-6)
+    # unit normals on the sphere, and F at the centre (normal incidence) is F0 = ((eta - 1)/(eta + 1))^2
+    assert np.allclose(np.linalg.norm(out["normal"][hit], axis=1), 1.0, atol=1e-4)
+    assert abs(out["fresnel"][16, 16, 0] - f.f0_from_ior(1.5)) < 1e-3
+    assert np.all((out["fresnel"] >= 0) & (out["fresnel"] <= 1))
+    assert np.all(out["fresnel"][~hit] == 0)  # nothing where the rays miss
+    assert set(glance.render_layers(scene, env, "depth", size=(8, 8), spp=1)) == {"beauty", "depth"}
+    with pytest.raises(ValueError, match="nonsense"):
+        glance.render_layers(scene, env, ["fresnel", "nonsense"], size=(8, 8))
+    with pytest.raises(ValueError, match="gl"):
+        glance.render_layers(scene, env, ["fresnel"], size=(8, 8), backend="gl")
+    with pytest.raises(ValueError, match="layers"):
+        glance.render_layers(scene, env, [1], size=(8, 8))
+
+
 def test_transparent_background_has_alpha_and_write_image_round_trips():
     img = glance.render(glance.Scene.load("sphere"), glance.Environment.load("default"), size=(32, 24), spp=1,
                         background="transparent")
