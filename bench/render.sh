@@ -56,6 +56,9 @@ stage() { # stage NAME KEY: median of a --timings key over the runs
 median() { stats <"$work/$1.wall" | cut -d' ' -f1; }
 spread() { stats <"$work/$1.wall" | awk '{print $2 "-" $3}'; }
 peak_mib() { sort -n "$work/$1.rss" | tail -1 | awk '{printf "%.0f", $1/1024}'; }
+# the median over the runs of each run's peak, MiB to one decimal: what two builds are compared by
+# (the largest of five peaks moved by a huge page, 2 MiB, between runs of one build)
+median_peak_mib() { stats <"$work/$1.rss" | awk '{printf "%.1f", $1/1024}'; }
 
 std_args=(render "$data/mesh/bunny.obj" --env "$data/env/city.hdr" --camera-pos 0,0,5 --look-at 0,0,0 --up 0,1,0
           --fov 30 --size 1024x1024 --spp 1 --blend schlick --ior 1.5 --shadows --quiet)
@@ -116,38 +119,66 @@ goals() { # the goals of bench/README.md, each with this run's figure
   printf "| dragon >= 3x faster than before (%s) | %.2fx (%s s) | %s |\n" "$dragon_base_what" \
     "$(echo "$dragon_base / $(median dragon)" | bc -l)" "$(median dragon)" "$(met "$dragon_base / $(median dragon) >= 3")"
   for scene in standard dragon; do
-    local r
-    r=$(echo "$(stage "$scene" render) / $(stage "$scene-floor" trace)" | bc -l)
-    printf "| %s: render stage <= 1.5x the Embree floor | %.2fx | %s |\n" "$scene" "$r" "$(met "$r <= 1.5")"
+    # In pairs, as exact against Schlick below: the render and the floor one after the other,
+    # the order turned every other pair, the median of the pairs' ratios (the table's two
+    # medians come from runs minutes apart).
+    local r args
+    read -r -a args <<<"${scene_args[$scene]}"
+    : >"$work/ratio-$scene-floor"
+    for k in $(seq "$runs"); do
+      local saved=$runs
+      runs=1
+      if [ $((k % 2)) = 1 ]; then
+        time_cmd r1 "$glance" "${args[@]}" --timings -o "$work/$scene.png"
+        time_cmd f1 "$glance" "${args[@]}" --timings --trace-only
+      else
+        time_cmd f1 "$glance" "${args[@]}" --timings --trace-only
+        time_cmd r1 "$glance" "${args[@]}" --timings -o "$work/$scene.png"
+      fi
+      runs=$saved
+      echo "$(stage r1 render) / $(stage f1 trace)" | bc -l >>"$work/ratio-$scene-floor"
+    done
+    r=$(stats <"$work/ratio-$scene-floor" | cut -d' ' -f1)
+    printf "| %s: render stage <= 1.5x the Embree floor (median of the pairs' ratios) | %.2fx | %s |\n" "$scene" "$r" "$(met "$r <= 1.5")"
   done
   for spp in 4 16; do
     local a=("${std[@]}")
     for i in "${!a[@]}"; do [ "${a[$i]}" = --spp ] && a[$((i + 1))]=$spp; done
     local e=("${a[@]}") # std is --blend schlick
     for i in "${!e[@]}"; do [ "${e[$i]}" = --blend ] && e[$((i + 1))]=exact; done
-    : >"$work/schlick-$spp.wall"; : >"$work/exact-$spp.wall"; : >"$work/schlick-$spp.stages"; : >"$work/exact-$spp.stages"
-    for _ in $(seq "$runs"); do # interleaved, so that a slow minute of the machine falls on both
+    : >"$work/ratio-$spp.wall"; : >"$work/ratio-$spp.render"
+    # In pairs, each pair's ratio taken, the order turned every other pair and the median of the
+    # ratios reported: a slow minute of the machine falls on both forms of a pair, and on either
+    # form first equally often (a ratio of medians moved 5-7% either way between runs).
+    for k in $(seq "$runs"); do
       local saved=$runs
       runs=1
-      time_cmd "s1" "$glance" "${a[@]}" --timings -o "$work/schlick-$spp.png"
-      time_cmd "e1" "$glance" "${e[@]}" --timings -o "$work/exact-$spp.png"
+      if [ $((k % 2)) = 1 ]; then
+        time_cmd "s1" "$glance" "${a[@]}" --timings -o "$work/schlick-$spp.png"
+        time_cmd "e1" "$glance" "${e[@]}" --timings -o "$work/exact-$spp.png"
+      else
+        time_cmd "e1" "$glance" "${e[@]}" --timings -o "$work/exact-$spp.png"
+        time_cmd "s1" "$glance" "${a[@]}" --timings -o "$work/schlick-$spp.png"
+      fi
       runs=$saved
-      cat "$work/s1.wall" >>"$work/schlick-$spp.wall"; cat "$work/s1.stages" >>"$work/schlick-$spp.stages"
-      cat "$work/e1.wall" >>"$work/exact-$spp.wall"; cat "$work/e1.stages" >>"$work/exact-$spp.stages"
+      echo "$(cat "$work/e1.wall") / $(cat "$work/s1.wall")" | bc -l >>"$work/ratio-$spp.wall"
+      echo "$(stage e1 render) / $(stage s1 render)" | bc -l >>"$work/ratio-$spp.render"
     done
     local w r
-    w=$(echo "$(median "exact-$spp") / $(median "schlick-$spp")" | bc -l)
-    r=$(echo "$(stage "exact-$spp" render) / $(stage "schlick-$spp" render)" | bc -l)
-    printf "| exact within 5%% of Schlick, %s spp: whole process / render stage | %.3fx / %.3fx | %s |\n" "$spp" "$w" "$r" \
+    w=$(stats <"$work/ratio-$spp.wall" | cut -d' ' -f1)
+    r=$(stats <"$work/ratio-$spp.render" | cut -d' ' -f1)
+    printf "| exact within 5%% of Schlick, %s spp (median of the pairs' ratios): whole process / render stage | %.3fx / %.3fx | %s |\n" "$spp" "$w" "$r" \
       "$(met "$w <= 1.05 && $r <= 1.05")"
   done
   if [ -n "$baseline" ]; then
     for scene in standard dragon teapot-default compare hd-16spp; do
       local ratio
       ratio=$(echo "$(median "$scene") / $(median "base-$scene")" | bc -l)
-      printf "| %s not slower than the baseline, peak memory not higher | %.2fx the time (%s s against %s s), %s MiB against %s MiB | %s |\n" \
-        "$scene" "$ratio" "$(median "$scene")" "$(median "base-$scene")" "$(peak_mib "$scene")" "$(peak_mib "base-$scene")" \
-        "$(met "$ratio <= 1.0 && $(peak_mib "$scene") <= $(peak_mib "base-$scene")")"
+      local mem base_mem
+      mem=$(median_peak_mib "$scene") base_mem=$(median_peak_mib "base-$scene")
+      printf "| %s not slower than the baseline, peak memory not higher (medians of the runs' peaks) | %.2fx the time (%s s against %s s), %s MiB against %s MiB | %s |\n" \
+        "$scene" "$ratio" "$(median "$scene")" "$(median "base-$scene")" "$mem" "$base_mem" \
+        "$(met "$ratio <= 1.0 && $mem <= $base_mem")"
     done
   else
     echo "| nothing slower, peak memory not higher | not measured (--baseline DIR) | - |"
