@@ -56,6 +56,8 @@ struct SurfaceTexture {
     Wrap wrap_s = Wrap::Repeat, wrap_t = Wrap::Repeat;
     bool nearest = false; ///< the sampler's magnification filter is NEAREST; otherwise bilinear
 };
+/// "repeat", "clamp" or "mirrored": a wrap mode as `glance info` and the Python module name it.
+GLANCE_API const char* wrap_name(SurfaceTexture::Wrap w);
 
 /// A surface's material as the model file states it, in the file's own terms. How each field
 /// becomes the note's two layers is render's business (docs/MATERIALS.md has the table).

@@ -204,6 +204,39 @@ py::array_t<float> lookup(const glance::Environment& env,
     return out;
 }
 
+// ---- a model's materials, textures and cameras: the fields of `glance info MODEL --json` ------
+
+py::object optional_float(const std::optional<float>& v) { return v ? py::object(py::float_(*v)) : py::object(py::none()); }
+
+py::list materials_of(const glance::Scene& scene) {
+    py::list out;
+    for (const glance::SurfaceMaterial& m : scene.materials)
+        out.append(py::dict("name"_a = m.name, "format"_a = m.gltf ? "gltf" : "obj", "base_colour"_a = vec3(m.base_colour),
+                            "opacity"_a = m.opacity, "alpha_cutoff"_a = optional_float(m.alpha_cutoff),
+                            "specular"_a = m.specular ? py::object(vec3(*m.specular)) : py::object(py::none()),
+                            "shininess"_a = optional_float(m.shininess), "metallic"_a = m.metallic,
+                            "roughness"_a = m.roughness, "ior"_a = optional_float(m.ior),
+                            "texture"_a = m.base_colour_texture >= 0 ? py::object(py::int_(m.base_colour_texture))
+                                                                     : py::object(py::none())));
+    return out;
+}
+
+py::list textures_of(const glance::Scene& scene) {
+    py::list out;
+    for (const glance::SurfaceTexture& t : scene.textures)
+        out.append(py::dict("name"_a = t.name, "width"_a = t.width, "height"_a = t.height, "wrap_s"_a = glance::wrap_name(t.wrap_s),
+                            "wrap_t"_a = glance::wrap_name(t.wrap_t), "filter"_a = t.nearest ? "nearest" : "linear"));
+    return out;
+}
+
+py::list cameras_of(const glance::Scene& scene) {
+    py::list out;
+    for (const glance::SceneCamera& c : scene.cameras)
+        out.append(py::dict("name"_a = c.name, "position"_a = vec3(c.camera.position), "look_at"_a = vec3(c.camera.look_at),
+                            "up"_a = vec3(c.camera.up), "yfov_deg"_a = c.camera.fov_deg, "aspect"_a = optional_float(c.aspect)));
+    return out;
+}
+
 // ---- render ---------------------------------------------------------------------------------
 
 /// One keyword argument as the command line would give it.
@@ -454,6 +487,15 @@ PYBIND11_MODULE(_glance, m) {
         .def_property_readonly("triangles", &glance::Scene::triangle_count, "How many triangles.")
         .def_property_readonly(
             "spheres", [](const glance::Scene& s) { return s.spheres.size(); }, "How many spheres.")
+        .def_property_readonly("materials", &materials_of,
+                               "The file's materials as it states them (dicts with the fields of `glance info MODEL "
+                               "--json`: name, format, base_colour, opacity, alpha_cutoff, specular, shininess, "
+                               "metallic, roughness, ior, texture); docs/MATERIALS.md maps them onto the two layers.")
+        .def_property_readonly("textures", &textures_of,
+                               "The textures the materials use: name, width, height, wrap_s, wrap_t, filter.")
+        .def_property_readonly("cameras", &cameras_of,
+                               "The file's perspective cameras: name, position, look_at, up, yfov_deg, aspect "
+                               "(render(camera=NAME or INDEX) takes one).")
         .def("__repr__", [](const glance::Scene& s) {
             return "<glance.Scene " + std::to_string(s.triangle_count()) + " triangles, " +
                    std::to_string(s.spheres.size()) + " spheres>";

@@ -531,14 +531,6 @@ std::vector<std::pair<std::string, std::vector<std::string>>> exr_layers(const s
 }
 
 // What the model file gives its surfaces (docs/MATERIALS.md): materials, textures, cameras.
-const char* wrap_name(SurfaceTexture::Wrap w) {
-    switch (w) {
-    case SurfaceTexture::Wrap::ClampToEdge: return "clamp";
-    case SurfaceTexture::Wrap::MirroredRepeat: return "mirrored";
-    case SurfaceTexture::Wrap::Repeat: break;
-    }
-    return "repeat";
-}
 template <class T, class Fn> std::string json_list(const std::vector<T>& items, Fn&& item) {
     if (items.empty()) return "[]";
     std::string out = "[";

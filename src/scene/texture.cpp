@@ -48,3 +48,16 @@ void TextureBudget::add(std::int64_t texels) {
 void TextureBudget::charge_copy(const SurfaceTexture& texture) { add(std::int64_t(texture.width) * texture.height); }
 
 } // namespace glance::detail
+
+namespace glance {
+
+const char* wrap_name(SurfaceTexture::Wrap w) {
+    switch (w) {
+    case SurfaceTexture::Wrap::ClampToEdge: return "clamp";
+    case SurfaceTexture::Wrap::MirroredRepeat: return "mirrored";
+    case SurfaceTexture::Wrap::Repeat: break;
+    }
+    return "repeat";
+}
+
+} // namespace glance

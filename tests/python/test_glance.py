@@ -145,6 +145,27 @@ def test_environment_matches_info_json():
     assert up.shape == (2, 3) and np.array_equal(up[0], up[1])  # directions are normalised
 
 
+def test_scene_materials_textures_and_cameras_match_info_json():
+    import json
+    model = os.path.join(os.path.dirname(__file__), "..", "..", "examples", "models", "blender-style.gltf")
+    want = json.loads(subprocess.run([GLANCE, "info", model, "--json"], check=True, capture_output=True, text=True).stdout)
+    scene = glance.Scene.load(model)
+    assert [m["name"] for m in scene.materials] == [m["name"] for m in want["materials"]] == ["Blue", "Checker"]
+    for got, exp in zip(scene.materials, want["materials"]):
+        for k in ("format", "alpha_cutoff", "specular", "shininess", "texture"):
+            assert got[k] == exp[k], k
+        for k in ("opacity", "metallic", "roughness", "ior"):
+            assert got[k] == pytest.approx(exp[k], rel=1e-5), k
+        assert np.allclose(got["base_colour"], exp["base_colour"], rtol=1e-5)
+    assert scene.textures == want["textures"]  # name, size, wrap and filter: all exact
+    assert len(scene.cameras) == len(want["cameras"]) == 1
+    cam, exp = scene.cameras[0], want["cameras"][0]
+    assert cam["name"] == exp["name"] and cam["aspect"] == pytest.approx(exp["aspect"], rel=1e-5)
+    for k in ("position", "look_at", "up"):
+        assert np.allclose(cam[k], exp[k], rtol=1e-5, atol=1e-6), k
+    assert glance.Scene.load("teapot").materials == [] and glance.Scene.load("teapot").cameras == []
+
+
 def read_pfm(path):
     with open(path, "rb") as fh:
         kind = fh.readline().strip()
