@@ -107,8 +107,12 @@ class GLANCE_API Environment {
     Environment rotated(float rotate_deg) const;
 
   private:
+    /// Checks the turn and sets rotate_rad_ and the cosine and sine derived from it.
+    void set_rotation(float rotate_deg);
+    glm::vec3 to_map(glm::vec3 world_dir) const; ///< a world direction turned into map space
+
     Image map_;
-    float rotate_rad_;
+    float rotate_rad_ = 0.0f;
     float to_map_cos_ = 1.0f, to_map_sin_ = 0.0f; ///< cos(−rotate_rad_), sin(−rotate_rad_): world → map
     std::string name_;
     EnvLight light_;

@@ -68,13 +68,18 @@ template <class T> T fast_acos(T x) {
     const T r = sqrt(T(1.0f) - ax) * p;
     return select(x < T(0.0f), T(kPi) - r, r);
 }
+// The lat-long (u, v) of a direction (env.h's convention) with the polynomials above.
+template <class T> void uv_fast(T x, T y, T z, T& u, T& v) {
+    u = T(0.5f) + fast_atan2(z, x) / T(2.0f * kPi);
+    v = fast_acos(y) / T(kPi);
+}
 // Texel coordinates (u W − ½, v H − ½) of a direction, the lookup's first half.
 template <class T> void texel_coordinates(T x, T y, T z, int w, int h, T& tx, T& ty) {
-    tx = (T(0.5f) + fast_atan2(z, x) / T(2.0f * kPi)) * T(float(w)) - T(0.5f);
-    ty = fast_acos(y) / T(kPi) * T(float(h)) - T(0.5f);
+    T u, v;
+    uv_fast(x, y, z, u, v);
+    tx = u * T(float(w)) - T(0.5f);
+    ty = v * T(float(h)) - T(0.5f);
 }
-
-inline glm::vec2 uv_fast(glm::vec3 d) { return {0.5f + fast_atan2(d.z, d.x) / (2.0f * kPi), fast_acos(d.y) / kPi}; }
 
 // The lookup's second half: the four texels about (x, y) = (fx + tx, fy + ty) and the weights.
 EnvFootprint place(float x, float y, float fx, float fy, int ix, int iy, int w, int h) {
@@ -88,7 +93,11 @@ EnvFootprint place(float x, float y, float fx, float fy, int ix, int iy, int w, 
 }
 } // namespace
 
-glm::vec2 direction_to_uv_fast(glm::vec3 d) { return uv_fast(d); }
+glm::vec2 direction_to_uv_fast(glm::vec3 d) {
+    glm::vec2 uv;
+    uv_fast(d.x, d.y, d.z, uv.x, uv.y);
+    return uv;
+}
 
 glm::vec3 uv_to_direction(glm::vec2 uv) {
     const float phi = (uv.x - 0.5f) * 2.0f * kPi, theta = uv.y * kPi;
@@ -107,13 +116,21 @@ glm::vec3 EnvLight::colour() const {
 }
 float EnvLight::intensity() const { return luminance(irradiance.x, irradiance.y, irradiance.z); }
 
-Environment::Environment(Image map, float rotate_deg, std::string name)
+void Environment::set_rotation(float rotate_deg) {
+    if (!std::isfinite(rotate_deg)) throw Error("env rotation", "must be a finite number of degrees");
     // fmod first (exact): a finite but huge angle times π would overflow a float to inf, whose
     // cosine is NaN, and a NaN light direction reached Embree (fuzz_render_options).
-    : map_(std::move(map)), rotate_rad_(radians(std::fmod(rotate_deg, 360.0f))), name_(std::move(name)) {
-    if (map_.empty()) throw Error(name_ + ": empty environment map");
-    if (!std::isfinite(rotate_deg)) throw Error("env rotation", "must be a finite number of degrees");
+    rotate_rad_ = radians(std::fmod(rotate_deg, 360.0f));
     to_map_cos_ = std::cos(-rotate_rad_), to_map_sin_ = std::sin(-rotate_rad_);
+}
+
+glm::vec3 Environment::to_map(glm::vec3 world_dir) const {
+    return rotate_rad_ == 0.0f ? world_dir : glance::rotate_y(world_dir, to_map_cos_, to_map_sin_);
+}
+
+Environment::Environment(Image map, float rotate_deg, std::string name) : map_(std::move(map)), name_(std::move(name)) {
+    if (map_.empty()) throw Error(name_ + ": empty environment map");
+    set_rotation(rotate_deg);
     if (map_.channels != 3) { // drop alpha: an environment is radiance only
         Image rgb(map_.width, map_.height, 3);
         for (std::size_t i = 0, n = std::size_t(map_.width) * map_.height; i < n; ++i)
@@ -132,21 +149,19 @@ Environment::Environment(Image map, float rotate_deg, std::string name)
 }
 
 Environment Environment::rotated(float rotate_deg) const {
-    if (!std::isfinite(rotate_deg)) throw Error("env rotation", "must be a finite number of degrees");
     Environment out = *this;
-    out.rotate_rad_ = radians(std::fmod(rotate_deg, 360.0f)); // as the constructor
-    out.to_map_cos_ = std::cos(-out.rotate_rad_), out.to_map_sin_ = std::sin(-out.rotate_rad_);
+    out.set_rotation(rotate_deg); // as the constructor
     out.light_.direction = rotate_y(light_map_direction_, out.rotate_rad_);
     return out;
 }
 
 // The SH coefficients stay in map space; rotating the query is simpler than rotating them.
 glm::vec3 Environment::ambient_irradiance(glm::vec3 world_n) const {
-    return sh_.irradiance(rotate_y(world_n, -rotate_rad_));
+    return sh_.irradiance(glance::rotate_y(world_n, to_map_cos_, to_map_sin_));
 }
 
 EnvFootprint Environment::footprint(glm::vec3 world_dir) const {
-    const glm::vec3 d = rotate_rad_ == 0.0f ? world_dir : glance::rotate_y(world_dir, to_map_cos_, to_map_sin_);
+    const glm::vec3 d = to_map(world_dir);
     float x, y;
     texel_coordinates(d.x, d.y, d.z, map_.width, map_.height, x, y);
     const float fx = std::floor(x), fy = std::floor(y);
@@ -161,7 +176,7 @@ void Environment::footprints(std::span<const glm::vec3> world_dirs, EnvFootprint
     for (std::size_t i = 0; i < whole; i += N) {
         float dx[N], dy[N], dz[N];
         for (int k = 0; k < N; ++k) {
-            const glm::vec3 d = rotate_rad_ == 0.0f ? world_dirs[i + k] : glance::rotate_y(world_dirs[i + k], to_map_cos_, to_map_sin_);
+            const glm::vec3 d = to_map(world_dirs[i + k]);
             dx[k] = d.x, dy[k] = d.y, dz[k] = d.z;
         }
         F x, y;
