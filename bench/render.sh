@@ -50,6 +50,18 @@ time_cmd() {
     grep '^timings:' "$work/$name.err" >>"$work/$name.stages" || true
   done
 }
+# time_pair K A B: one timed run each of the commands in the arrays cmd_A and cmd_B (their
+# results under the names A and B), A first when K is odd and B first when it is even, so that a
+# slow minute of the machine falls on both halves of a pair and on either first equally often.
+time_pair() {
+  local first=$2 second=$3 saved=$runs
+  if [ $(($1 % 2)) = 0 ]; then first=$3 second=$2; fi
+  local -n first_cmd="cmd_$first" second_cmd="cmd_$second"
+  runs=1
+  time_cmd "$first" "${first_cmd[@]}"
+  time_cmd "$second" "${second_cmd[@]}"
+  runs=$saved
+}
 stage() { # stage NAME KEY: median of a --timings key over the runs
   sed -n "s/.*\"$2\": \([0-9.]*\).*/\1/p" "$work/$1.stages" | stats | cut -d' ' -f1
 }
@@ -119,23 +131,15 @@ goals() { # the goals of bench/README.md, each with this run's figure
   printf "| dragon >= 3x faster than before (%s) | %.2fx (%s s) | %s |\n" "$dragon_base_what" \
     "$(echo "$dragon_base / $(median dragon)" | bc -l)" "$(median dragon)" "$(met "$dragon_base / $(median dragon) >= 3")"
   for scene in standard dragon; do
-    # In pairs, as exact against Schlick below: the render and the floor one after the other,
-    # the order turned every other pair, the median of the pairs' ratios (the table's two
-    # medians come from runs minutes apart).
+    # In pairs (time_pair), the median of the pairs' ratios: the table's two medians come from
+    # runs minutes apart.
     local r args
     read -r -a args <<<"${scene_args[$scene]}"
+    cmd_r1=("$glance" "${args[@]}" --timings -o "$work/$scene.png")
+    cmd_f1=("$glance" "${args[@]}" --timings --trace-only)
     : >"$work/ratio-$scene-floor"
     for k in $(seq "$runs"); do
-      local saved=$runs
-      runs=1
-      if [ $((k % 2)) = 1 ]; then
-        time_cmd r1 "$glance" "${args[@]}" --timings -o "$work/$scene.png"
-        time_cmd f1 "$glance" "${args[@]}" --timings --trace-only
-      else
-        time_cmd f1 "$glance" "${args[@]}" --timings --trace-only
-        time_cmd r1 "$glance" "${args[@]}" --timings -o "$work/$scene.png"
-      fi
-      runs=$saved
+      time_pair "$k" r1 f1
       echo "$(stage r1 render) / $(stage f1 trace)" | bc -l >>"$work/ratio-$scene-floor"
     done
     r=$(stats <"$work/ratio-$scene-floor" | cut -d' ' -f1)
@@ -146,21 +150,13 @@ goals() { # the goals of bench/README.md, each with this run's figure
     for i in "${!a[@]}"; do [ "${a[$i]}" = --spp ] && a[$((i + 1))]=$spp; done
     local e=("${a[@]}") # std is --blend schlick
     for i in "${!e[@]}"; do [ "${e[$i]}" = --blend ] && e[$((i + 1))]=exact; done
+    # In pairs (time_pair), the median of the pairs' ratios (a ratio of medians moved 5-7% either
+    # way between runs).
+    cmd_s1=("$glance" "${a[@]}" --timings -o "$work/schlick-$spp.png")
+    cmd_e1=("$glance" "${e[@]}" --timings -o "$work/exact-$spp.png")
     : >"$work/ratio-$spp.wall"; : >"$work/ratio-$spp.render"
-    # In pairs, each pair's ratio taken, the order turned every other pair and the median of the
-    # ratios reported: a slow minute of the machine falls on both forms of a pair, and on either
-    # form first equally often (a ratio of medians moved 5-7% either way between runs).
     for k in $(seq "$runs"); do
-      local saved=$runs
-      runs=1
-      if [ $((k % 2)) = 1 ]; then
-        time_cmd "s1" "$glance" "${a[@]}" --timings -o "$work/schlick-$spp.png"
-        time_cmd "e1" "$glance" "${e[@]}" --timings -o "$work/exact-$spp.png"
-      else
-        time_cmd "e1" "$glance" "${e[@]}" --timings -o "$work/exact-$spp.png"
-        time_cmd "s1" "$glance" "${a[@]}" --timings -o "$work/schlick-$spp.png"
-      fi
-      runs=$saved
+      time_pair "$k" s1 e1
       echo "$(cat "$work/e1.wall") / $(cat "$work/s1.wall")" | bc -l >>"$work/ratio-$spp.wall"
       echo "$(stage e1 render) / $(stage s1 render)" | bc -l >>"$work/ratio-$spp.render"
     done
