@@ -4,6 +4,7 @@
 #include "glance/error.h"
 
 #include <fcntl.h>
+#include <poll.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -154,12 +155,17 @@ std::vector<unsigned char> read_user_file(const std::string& path, const ReadLim
     if (::fstat(f.fd, &st) != 0) throw Error(path + ": cannot read its size (" + errno_text(errno) + ")");
     const FileKind kind = kind_of(st.st_mode);
     if (kind == FileKind::Fifo) {
-        // The user chose a FIFO: wait for its writer (a blocking open) and read it to the end.
-        const Fd blocking(::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NOCTTY));
-        struct stat again {};
-        if (blocking.fd < 0 || ::fstat(blocking.fd, &again) != 0 || again.st_ino != st.st_ino || again.st_dev != st.st_dev)
-            throw Error(path + ": cannot open the FIFO");
-        return read_stream(blocking.fd, path, limits);
+        // The user chose a FIFO: wait for its writer and read it to the end, on this descriptor.
+        // (A second, blocking open would wait for a *new* writer: one that opened while this
+        // descriptor held the FIFO, wrote and closed, leaves its bytes here and no writer.)
+        // poll() returns once there are bytes, or once a writer has come and gone (POLLHUP).
+        pollfd p{f.fd, POLLIN, 0};
+        while (::poll(&p, 1, -1) < 0)
+            if (errno != EINTR) throw Error(path + ": cannot wait for the FIFO (" + errno_text(errno) + ")");
+        const int flags = ::fcntl(f.fd, F_GETFL);
+        if (flags < 0 || ::fcntl(f.fd, F_SETFL, flags & ~O_NONBLOCK) != 0)
+            throw Error(path + ": cannot read the FIFO (" + errno_text(errno) + ")");
+        return read_stream(f.fd, path, limits);
     }
     if (kind != FileKind::Regular) throw Error(path + ": is " + std::string(describe(kind)) + ", not a file");
     const auto size = std::uint64_t(st.st_size);

@@ -117,6 +117,7 @@ TEST(ReferencedFiles, WithoutAFileSystemNothingIsOpened) {
 }
 
 TEST(ReadUserFile, RegularFilesFifosAndStandardInputAreRead) {
+    alarm(60); // a hang fails in a minute
     test::ScratchDir dir;
     test::write_bytes(dir / "a.txt", "hello");
     const auto a = glance::read_user_file(dir / "a.txt");
@@ -133,6 +134,26 @@ TEST(ReadUserFile, RegularFilesFifosAndStandardInputAreRead) {
     int status = 0;
     waitpid(child, &status, 0);
     EXPECT_EQ(std::string(p.begin(), p.end()), "piped");
+    alarm(0);
+}
+
+// The race CI once lost (a hang): the writer opens while the FIFO has a reader, writes and is gone
+// before glance looks. Its bytes wait in the FIFO with no writer left; they must be read, not
+// waited past. Here a second reader holds the FIFO so the writer can finish first, every time.
+TEST(ReadUserFile, AFifoWhoseWriterHasAlreadyGoneIsReadNotWaitedOn) {
+    alarm(60); // a regression hangs: let it fail in a minute rather than at ctest's timeout
+    test::ScratchDir dir;
+    ASSERT_EQ(mkfifo((dir / "p").c_str(), 0600), 0);
+    const int keeper = ::open((dir / "p").c_str(), O_RDONLY | O_NONBLOCK);
+    ASSERT_GE(keeper, 0);
+    const int w = ::open((dir / "p").c_str(), O_WRONLY | O_NONBLOCK);
+    ASSERT_GE(w, 0);
+    ASSERT_EQ(::write(w, "early", 5), 5);
+    close(w);
+    const auto p = glance::read_user_file(dir / "p");
+    close(keeper);
+    alarm(0);
+    EXPECT_EQ(std::string(p.begin(), p.end()), "early");
 }
 
 TEST(ReadUserFile, FoldersDevicesAndOversizeFilesAreRefusedBeforeReading) {
