@@ -6,8 +6,9 @@
 // bytes of /m/f.mtl, so .mtl parsing is fuzzed too.
 //
 // Traps (crashes the fuzzer reports): any read of a file outside /m, a secret byte in an error
-// message, a mesh with an index past its vertices, normals, uvs or colours of the wrong size, or
-// a material or texture index out of range.
+// message, a mesh with an index past its vertices, normals, uvs or colours of the wrong size, a
+// material or texture index out of range, or a parse in small pieces (the path of large files on
+// all cores) that differs from the one pass: other meshes, bits or error.
 #include <glance/error.h>
 #include <glance/file_access.h>
 #include <glance/scene.h>
@@ -22,6 +23,35 @@
 #include <vector>
 
 namespace {
+
+template <class T> bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
+    return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0);
+}
+bool same_meshes(const glance::Scene& a, const glance::Scene& b) {
+    if (a.meshes.size() != b.meshes.size() || a.materials.size() != b.materials.size() ||
+        a.report.degenerate_triangles != b.report.degenerate_triangles || a.report.repaired_normals != b.report.repaired_normals)
+        return false;
+    for (std::size_t m = 0; m < a.meshes.size(); ++m) {
+        const glance::Mesh &x = a.meshes[m], &y = b.meshes[m];
+        if (x.name != y.name || x.material != y.material || x.indices != y.indices || !same_bits(x.positions, y.positions) ||
+            !same_bits(x.normals, y.normals) || !same_bits(x.uvs, y.uvs))
+            return false;
+    }
+    return true;
+}
+
+/// The scene, or the error's message.
+struct Outcome {
+    glance::Scene scene;
+    std::string error;
+};
+template <class F> Outcome outcome(F&& parse) {
+    try {
+        return {parse(), ""};
+    } catch (const glance::Error& e) {
+        return {{}, e.what()};
+    }
+}
 
 std::vector<unsigned char> bytes_of(std::string_view s) { return {s.begin(), s.end()}; }
 
@@ -60,8 +90,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     glance::MemoryFileSystem fs = folder();
     if (cut != std::string_view::npos) fs.add_file("/m/f.mtl", bytes_of(in.substr(cut + 6)));
     const glance::ReferencedFiles refs(&fs, "/m", "fuzz.obj");
-    try {
-        const glance::Scene s = glance::parse_obj(model, "fuzz.obj", &refs);
+    // In pieces of 1 to 64 bytes, as a large file is read: the one pass's result, exactly.
+    const Outcome whole = outcome([&] { return glance::parse_obj(model, "fuzz.obj", &refs); });
+    const std::size_t piece = 1 + (size > 0 ? data[size - 1] % 64 : 0);
+    const Outcome pieces = outcome([&] { return glance::detail::parse_obj_in_pieces(model, "fuzz.obj", &refs, {}, piece); });
+    if (whole.error != pieces.error || !same_meshes(whole.scene, pieces.scene)) __builtin_trap();
+    if (whole.error.empty()) {
+        const glance::Scene& s = whole.scene;
         for (const glance::Mesh& m : s.meshes) {
             for (std::uint32_t i : m.indices)
                 if (i >= m.positions.size()) __builtin_trap();
@@ -74,8 +109,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             if (mat.base_colour_texture < -1 || mat.base_colour_texture >= int(s.textures.size())) __builtin_trap();
         for (const glance::SurfaceTexture& t : s.textures)
             if (t.texels.size() != std::size_t(t.width) * std::size_t(t.height) || t.texels.empty()) __builtin_trap();
-    } catch (const glance::Error& e) {
-        if (std::strstr(e.what(), "SECRET") && in.find("SECRET") == std::string_view::npos) __builtin_trap();
+    } else if (whole.error.find("SECRET") != std::string::npos && in.find("SECRET") == std::string_view::npos) {
+        __builtin_trap();
     }
     if (fs.reads("/secret") != 0) __builtin_trap();
     return 0;

@@ -171,7 +171,8 @@ class GLANCE_API ValidSettings {
 GLANCE_API ShadingInputs resolve_shading(const Look& look, const Environment& env);
 
 /// A scene prepared for tracing (its Embree BVH): build once, render many times. It refers to
-/// the scene, which must outlive it.
+/// the scene, which must outlive it unchanged (Embree reads the meshes' positions and indices in
+/// place).
 class GLANCE_API SceneAccel {
   public:
     /// threads: as Runtime::threads, for the BVH build (0: all cores).

@@ -54,14 +54,22 @@ void build_embree_scene(const Scene& scene, SceneAccel::Impl& es) {
     unsigned id = 0;
     for (const Mesh& mesh : scene.meshes) {
         RTCGeometry g = rtcNewGeometry(es.device, RTC_GEOMETRY_TYPE_TRIANGLE);
-        // Embree's own buffers are padded for its SIMD loads; shared std::vector storage is not.
-        auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
-                                                              3 * sizeof(float), mesh.positions.size()));
-        auto* t = static_cast<unsigned*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
-                                                                 3 * sizeof(unsigned), mesh.triangle_count()));
+        // The mesh's own arrays are Embree's buffers (the scene outlives the accel): no copy, and
+        // no fresh memory to touch (15 MiB for the dragon). Embree reads the last vertex with a
+        // 16-byte load, so the positions need room for one float more: the OBJ and glTF loaders
+        // reserve one vertex spare; a mesh without room is copied into Embree's own buffer.
+        const std::size_t nv = mesh.positions.size(), nt = mesh.triangle_count();
+        if (mesh.positions.capacity() > nv) {
+            rtcSetSharedGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, mesh.positions.data(), 0,
+                                       sizeof(glm::vec3), nv);
+        } else {
+            auto* v = static_cast<float*>(
+                rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, sizeof(glm::vec3), nv));
+            if (v) std::copy_n(&mesh.positions[0].x, nv * 3, v);
+        }
+        rtcSetSharedGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, mesh.indices.data(), 0,
+                                   3 * sizeof(std::uint32_t), nt);
         check(es.device, "allocating mesh buffers");
-        std::copy_n(&mesh.positions[0].x, mesh.positions.size() * 3, v);
-        std::copy(mesh.indices.begin(), mesh.indices.end(), t);
         rtcCommitGeometry(g);
         rtcAttachGeometryByID(es.scene, g, id++);
         rtcReleaseGeometry(g);

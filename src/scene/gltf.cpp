@@ -308,7 +308,9 @@ class Reader {
         const View v = view(accessor_index, TINYGLTF_TYPE_VEC3, 12, what); // checks the index too
         if (model_.accessors[accessor_index].componentType != TINYGLTF_COMPONENT_TYPE_FLOAT)
             throw fail(std::string(what) + " must be float VEC3 (quantized attributes are not supported)");
-        std::vector<glm::vec3> out(v.count);
+        std::vector<glm::vec3> out;
+        out.reserve(v.count + 1); // one spare: the tracer shares positions with Embree (render/embree_scene.cpp)
+        out.resize(v.count);
         for (std::size_t i = 0; i < v.count; ++i) std::memcpy(&out[i], v.base + i * v.stride, 12);
         return out;
     }

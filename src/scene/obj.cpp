@@ -19,6 +19,8 @@
 #include "scene/texture.h"
 
 #include <glm/glm.hpp>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -28,6 +30,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <exception>
 #include <memory>
 #include <optional>
 #include <string_view>
@@ -78,9 +81,11 @@ struct UsedMaterial {
 };
 
 /// Corners in blocks (no reallocation, no copying as the file grows). A face never straddles two
-/// blocks: it starts a new block when fewer than kMaxPolygon slots are left, a rule the reader
-/// repeats. Blocks double from 64 Ki corners to 4 MiB each: a small model touches little memory,
-/// and a big one gets blocks large enough for huge pages (app/huge_pages.cpp).
+/// blocks: it starts a new block when fewer than kMaxPolygon slots are left; each block keeps how
+/// many corners it holds, which the reader follows. Blocks double from 64 Ki corners to 4 MiB
+/// each: a small model touches little memory, and a big one gets blocks large enough for huge
+/// pages (app/huge_pages.cpp). The blocks of a later chunk's store are moved, not copied, onto
+/// the end of an earlier one's (append).
 constexpr std::size_t kFirstBlock = std::size_t(1) << 16;
 constexpr std::size_t kLargestBlock = (std::size_t(4) << 20) / sizeof(Corner);
 std::size_t block_size(std::size_t block) {
@@ -90,26 +95,34 @@ class CornerStore {
   public:
     /// Room for kMaxPolygon corners of the next face.
     Corner* next_face() {
-        if (size_ - used_ < kMaxPolygon) {
-            size_ = block_size(blocks_.size());
-            blocks_.emplace_back(new Corner[size_]);
-            used_ = 0;
+        if (blocks_.empty() || blocks_.back().size - blocks_.back().used < kMaxPolygon) {
+            const std::size_t size = block_size(blocks_.size());
+            blocks_.push_back({std::unique_ptr<Corner[]>(new Corner[size]), size, 0});
         }
-        return blocks_.back().get() + used_;
+        return blocks_.back().corners.get() + blocks_.back().used;
     }
-    void commit(std::size_t n) { used_ += n; }
-    const Corner* block(std::size_t i) const { return blocks_[i].get(); }
+    void commit(std::size_t n) { blocks_.back().used += n; }
+    void append(CornerStore&& later) {
+        for (Block& b : later.blocks_) blocks_.push_back(std::move(b));
+        later.blocks_.clear();
+    }
+    std::size_t blocks() const { return blocks_.size(); }
+    const Corner* block(std::size_t i) const { return blocks_[i].corners.get(); }
+    std::size_t used(std::size_t i) const { return blocks_[i].used; }
 
   private:
-    std::vector<std::unique_ptr<Corner[]>> blocks_;
-    std::size_t size_ = 0, used_ = 0;
+    struct Block {
+        std::unique_ptr<Corner[]> corners;
+        std::size_t size, used;
+    };
+    std::vector<Block> blocks_;
 };
 class CornerReader {
   public:
     explicit CornerReader(const CornerStore& store) : store_(store) {}
     const Corner* next_face(std::size_t n) {
-        if (size_ - used_ < kMaxPolygon) {
-            size_ = block_size(++block_);
+        while (block_ == std::size_t(-1) || used_ + n > store_.used(block_)) {
+            ++block_;
             used_ = 0;
         }
         const Corner* c = store_.block(block_) + used_;
@@ -119,30 +132,86 @@ class CornerReader {
 
   private:
     const CornerStore& store_;
-    std::size_t block_ = std::size_t(-1), size_ = 0, used_ = 0;
+    std::size_t block_ = std::size_t(-1), used_ = 0;
+};
+
+/// What a piece of the text holds, counted without parsing it (Parser::census): as many
+/// statements of each kind as parse() would read there, and its lines.
+struct Census {
+    std::size_t counts[3] = {0, 0, 0}; // v, vt, vn (by Kind)
+    std::size_t faces = 0, lines = 0;
+    bool stateful = false; // o, g, usemtl or mtllib: statements whose effect reaches later lines
 };
 
 /// Pass 1: the text into positions, normals, texture coordinates and faces (corners resolved to
-/// 0-based indices), grouped by o/g.
+/// 0-based indices), grouped by o/g. The text comes in pieces, each starting at a line's start,
+/// in order (parse), or a later piece goes to a parser of its own that starts where the census
+/// of the text before it says (continue_after), and is appended to the earlier one's.
 class Parser {
   public:
-    Parser(std::string_view text, const std::string& name, const ReferencedFiles* files)
-        : p_(text.data()), end_(text.data() + text.size()), name_(name), files_(files) {
-        if (text.size() >= 3 && text.compare(0, 3, "\xEF\xBB\xBF") == 0) p_ += 3; // UTF-8 BOM
-        shapes.push_back({"", 0, 0});                                           // faces before any o/g
+    Parser(const std::string& name, const ReferencedFiles* files) : name_(name), files_(files) {
+        shapes.push_back({"", 0, 0}); // faces before any o/g
     }
 
-    void run() {
-        while (p_ < end_) {
-            skip_blanks();
-            if (p_ < end_ && !is_eol(*p_)) statement();
-            while (p_ < end_ && !is_eol(*p_)) ++p_; // a comment after the values, or a skipped statement
-            if (p_ < end_) {
-                if (*p_ == '\r' && p_ + 1 < end_ && p_[1] == '\n') ++p_;
-                ++p_;
-                ++line_;
+    void parse(std::string_view piece) {
+        lines(piece, [this](Statement st) { statement(st); });
+    }
+    /// The same dispatch as parse(), counting instead of reading.
+    Census census(std::string_view piece) {
+        Census c;
+        const std::size_t first_line = line_;
+        lines(piece, [&c](Statement st) {
+            switch (st) {
+            case Statement::kVertex: ++c.counts[kVertex]; break;
+            case Statement::kNormal: ++c.counts[kNormal]; break;
+            case Statement::kTexcoord: ++c.counts[kTexcoord]; break;
+            case Statement::kFace: ++c.faces; break;
+            case Statement::kGroup:
+            case Statement::kUsemtl:
+            case Statement::kMtllib: c.stateful = true; break;
+            case Statement::kOther: break;
             }
-        }
+        });
+        c.lines = line_ - first_line;
+        line_ = first_line;
+        return c;
+    }
+    /// This parser reads a later piece of the file, with `before` the census of all the text
+    /// before it and `piece` its own: indices resolve and lines are numbered as in one pass over the whole file. The
+    /// piece must hold no stateful statement (one would be skipped and the piece marked diverged).
+    void continue_after(const Census& before, const Census& piece) {
+        for (int k = 0; k < 3; ++k) base_[k] = before.counts[k];
+        line_ = 1 + before.lines;
+        later_piece_ = true;
+        reserve(piece);
+    }
+    /// Room for what a census counted (more is read all the same, by growing).
+    void reserve(const Census& c) {
+        positions.reserve(c.counts[kVertex]);
+        normals.reserve(c.counts[kNormal]);
+        texcoords.reserve(c.counts[kTexcoord]);
+        face_sizes.reserve(c.faces);
+    }
+    /// Whether this parser read what the census counted: statements of each kind, and faces.
+    bool matches(const Census& c) const {
+        return !diverged_ && positions.size() == c.counts[kVertex] && normals.size() == c.counts[kNormal] &&
+               texcoords.size() == c.counts[kTexcoord] && face_sizes.size() == c.faces;
+    }
+    /// The parse of the piece after this parser's, moved onto its end. Its faces extend this
+    /// parser's last shape (it had no o, g or usemtl).
+    void append(Parser&& later) {
+        positions.insert(positions.end(), later.positions.begin(), later.positions.end());
+        normals.insert(normals.end(), later.normals.begin(), later.normals.end());
+        texcoords.insert(texcoords.end(), later.texcoords.begin(), later.texcoords.end());
+        corners.append(std::move(later.corners));
+        corner_count += later.corner_count;
+        face_sizes.insert(face_sizes.end(), later.face_sizes.begin(), later.face_sizes.end());
+        forward_.insert(forward_.end(), later.forward_.begin(), later.forward_.end());
+        line_ = later.line_;
+    }
+
+    /// The checks that need the whole file: indices past the end, sizes, usemtl names.
+    void finish() {
         for (const ForwardRef& f : forward_) {
             const std::size_t have = count(f.kind);
             if (static_cast<unsigned long long>(f.index) > have)
@@ -172,11 +241,13 @@ class Parser {
     std::vector<Shape> shapes;
 
   private:
-    const char* p_;
-    const char* end_;
+    const char* p_ = nullptr;
+    const char* end_ = nullptr;
     const std::string& name_;
     const ReferencedFiles* files_;
     std::size_t line_ = 1;
+    std::size_t base_[3] = {0, 0, 0}; // v, vt, vn before this parser's piece (continue_after)
+    bool later_piece_ = false, diverged_ = false;
     std::vector<ForwardRef> forward_;
     long long forward_max_[3] = {0, 0, 0};
     bool mtllib_seen_ = false;
@@ -190,7 +261,24 @@ class Parser {
     [[noreturn, gnu::cold, gnu::noinline]] void fail(const std::string& problem) const { fail_at(line_, problem); }
 
     std::size_t count(Kind k) const {
-        return k == kVertex ? positions.size() : k == kTexcoord ? texcoords.size() : normals.size();
+        return base_[k] + (k == kVertex ? positions.size() : k == kTexcoord ? texcoords.size() : normals.size());
+    }
+
+    /// Every line of the piece: its statement classified at its first non-blank character and
+    /// handed to `on`, which reads it (or counts it); then on to the next line.
+    template <class OnStatement> void lines(std::string_view piece, OnStatement&& on) {
+        p_ = piece.data();
+        end_ = piece.data() + piece.size();
+        while (p_ < end_) {
+            skip_blanks();
+            if (p_ < end_ && !is_eol(*p_)) on(classify());
+            while (p_ < end_ && !is_eol(*p_)) ++p_; // a comment after the values, or a skipped statement
+            if (p_ < end_) {
+                if (*p_ == '\r' && p_ + 1 < end_ && p_[1] == '\n') ++p_;
+                ++p_;
+                ++line_;
+            }
+        }
     }
     void skip_blanks() {
         while (p_ < end_ && is_blank(*p_)) ++p_;
@@ -204,41 +292,50 @@ class Parser {
         return {q, std::size_t(e - q)};
     }
 
-    void statement() {
+    enum class Statement { kVertex, kNormal, kTexcoord, kFace, kGroup, kUsemtl, kMtllib, kOther };
+    /// The statement at p_; for v, vn, vt and f, p_ is moved past the keyword.
+    Statement classify() {
         const char c1 = p_ + 1 < end_ ? p_[1] : '\n';
         switch (*p_) {
         case 'v':
             if (delimiter(p_ + 1)) {
                 ++p_;
-                vertex();
-            } else if ((c1 == 'n' || c1 == 't') && delimiter(p_ + 2)) {
+                return Statement::kVertex;
+            }
+            if ((c1 == 'n' || c1 == 't') && delimiter(p_ + 2)) {
                 p_ += 2;
-                if (c1 == 'n') {
-                    normal();
-                } else {
-                    texcoord();
-                }
+                return c1 == 'n' ? Statement::kNormal : Statement::kTexcoord;
             }
-            return;
+            return Statement::kOther;
         case 'f':
-            if (delimiter(p_ + 1)) {
-                ++p_;
-                face();
-            }
-            return;
+            if (!delimiter(p_ + 1)) return Statement::kOther;
+            ++p_;
+            return Statement::kFace;
         case 'o':
-        case 'g':
-            if (is_blank(c1)) group(*p_);
-            return;
-        case 'm':
-            if (keyword("mtllib")) mtllib();
-            return;
-        case 'u':
-            if (keyword("usemtl")) usemtl();
-            return;
-        default:
-            return; // not used by glance: skipped without parsing
+        case 'g': return is_blank(c1) ? Statement::kGroup : Statement::kOther;
+        case 'm': return keyword("mtllib") ? Statement::kMtllib : Statement::kOther;
+        case 'u': return keyword("usemtl") ? Statement::kUsemtl : Statement::kOther;
+        default: return Statement::kOther; // not used by glance: skipped without parsing
         }
+    }
+    void statement(Statement st) {
+        switch (st) {
+        case Statement::kVertex: vertex(); return;
+        case Statement::kNormal: normal(); return;
+        case Statement::kTexcoord: texcoord(); return;
+        case Statement::kFace: face(); return;
+        case Statement::kOther: return;
+        case Statement::kGroup:
+        case Statement::kUsemtl:
+        case Statement::kMtllib: break;
+        }
+        if (later_piece_) { // the census saw none here: this piece cannot be read apart from the rest
+            diverged_ = true;
+            return;
+        }
+        if (st == Statement::kGroup) group(*p_);
+        else if (st == Statement::kUsemtl) usemtl();
+        else mtllib();
     }
 
     /// A complete, finite float; a leading '+' is allowed. Values below float's range become 0.
@@ -641,6 +738,97 @@ class Triangulator {
     }
 };
 
+/// The text cut after a '\n' at or past every chunk_bytes: each piece starts at a line's start,
+/// whatever the file's line ends (a '\n' ends "\r\n" too).
+std::vector<std::string_view> split_at_lines(std::string_view text, std::size_t chunk_bytes) {
+    std::vector<std::string_view> pieces;
+    std::size_t begin = 0;
+    while (begin < text.size()) {
+        std::size_t end = text.size();
+        if (text.size() - begin > chunk_bytes) {
+            const std::size_t nl = text.find('\n', begin + chunk_bytes - 1);
+            if (nl != std::string_view::npos) end = nl + 1;
+        }
+        pieces.push_back(text.substr(begin, end - begin));
+        begin = end;
+    }
+    return pieces;
+}
+
+/// Rethrows the first error in the order of the pieces (the one a single pass would have met).
+void rethrow_first(const std::vector<std::exception_ptr>& errors) {
+    for (const std::exception_ptr& e : errors)
+        if (e) std::rethrow_exception(e);
+}
+
+/// Pass 1 over the whole text, on all cores when it is large (docs/ARCHITECTURE.md, "OBJ").
+/// A census of each piece (parse()'s own dispatch, counting) gives every piece the vertices,
+/// texture coordinates, normals and lines before it, so each parses alone exactly as one pass
+/// over the file would: the same indices, the same errors at the same lines, the first in file
+/// order reported. Statements that carry state to later lines (o, g, usemtl, mtllib) are read in
+/// order: everything up to the piece holding the last of them is one piece for the first parser.
+/// Should a piece read other than its census said, the file is parsed again in one pass.
+Parser parse_text(std::string_view text, const std::string& name, const ReferencedFiles* files, std::size_t chunk_bytes) {
+    if (text.size() >= 3 && text.compare(0, 3, "\xEF\xBB\xBF") == 0) text.remove_prefix(3); // UTF-8 BOM
+    const auto one_pass = [&] {
+        Parser obj(name, files);
+        obj.parse(text);
+        obj.finish();
+        return obj;
+    };
+    const std::vector<std::string_view> pieces = split_at_lines(text, std::max<std::size_t>(chunk_bytes, 1));
+    if (pieces.size() < 2) return one_pass();
+
+    std::vector<Census> census(pieces.size());
+    tbb::parallel_for(std::size_t(0), pieces.size(), [&](std::size_t i) { census[i] = Parser(name, nullptr).census(pieces[i]); });
+    std::size_t first = pieces.size() - 1; // the last piece with a stateful statement, or 0
+    while (first > 0 && !census[first].stateful) --first;
+    if (first + 1 == pieces.size()) return one_pass();
+
+    // Pieces 0..first as one, then each later piece from the census of everything before it.
+    Parser obj(name, files);
+    const std::string_view head(text.data(), std::size_t(pieces[first].data() + pieces[first].size() - text.data()));
+    Census before;
+    for (std::size_t i = 0; i <= first; ++i) {
+        for (int k = 0; k < 3; ++k) before.counts[k] += census[i].counts[k];
+        before.faces += census[i].faces;
+        before.lines += census[i].lines;
+    }
+    const Census head_census = before;
+    std::vector<Parser> later;
+    later.reserve(pieces.size() - first - 1);
+    for (std::size_t i = first + 1; i < pieces.size(); ++i) {
+        later.emplace_back(name, nullptr).continue_after(before, census[i]);
+        for (int k = 0; k < 3; ++k) before.counts[k] += census[i].counts[k];
+        before.faces += census[i].faces;
+        before.lines += census[i].lines;
+    }
+    obj.reserve(before); // the whole file's: the later pieces are appended without growing
+    std::vector<std::exception_ptr> errors(later.size() + 1);
+    tbb::parallel_for(std::size_t(0), errors.size(), [&](std::size_t i) {
+        try {
+            if (i == 0) obj.parse(head);
+            else later[i - 1].parse(pieces[first + i]);
+        } catch (...) {
+            errors[i] = std::current_exception();
+        }
+    });
+    rethrow_first(errors);
+    bool as_counted = obj.matches(head_census);
+    for (std::size_t i = 0; i < later.size(); ++i) as_counted = as_counted && later[i].matches(census[first + 1 + i]);
+    if (!as_counted) return one_pass();
+    for (Parser& p : later) obj.append(std::move(p));
+    obj.finish();
+    return obj;
+}
+
+/// The pieces' size for parse_text: a quarter of the text per core, at least 256 KiB (a smaller
+/// file is read in one pass; its census would cost more than the cores save).
+std::size_t default_chunk_bytes(std::size_t text_bytes) {
+    const std::size_t cores = std::size_t(std::max(1, tbb::this_task_arena::max_concurrency()));
+    return std::max<std::size_t>(std::size_t(256) << 10, text_bytes / (4 * cores) + 1);
+}
+
 } // namespace
 
 namespace {
@@ -699,7 +887,8 @@ void build_meshes(const Parser& obj, const std::vector<int>& material_index, Sce
         mesh.name = shape.name;
         mesh.material = shape.material >= 0 ? material_index[std::size_t(shape.material)] : -1;
         mesh.indices.reserve(3 * (corner_end - shape.first_corner - 2 * (face_end - shape.first_face)));
-        mesh.positions.reserve(std::min(obj.positions.size(), corner_end - shape.first_corner)); // a guess
+        // a guess, and one spare: the tracer shares the array with Embree (render/embree_scene.cpp)
+        mesh.positions.reserve(std::min(obj.positions.size(), corner_end - shape.first_corner) + 1);
         mesh.normals.reserve(mesh.positions.capacity());
         welder.next_mesh();
         bool has_normals = true, has_uvs = false;
@@ -775,8 +964,8 @@ Scene load_obj(const std::string& path, const ReadLimits& limits, const ImageLim
     std::optional<Parser> obj;
     {
         const std::vector<unsigned char> bytes = read_user_file(path, limits);
-        obj.emplace(std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()), path, &files);
-        obj->run();
+        const std::string_view text(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+        obj.emplace(parse_text(text, path, &files, default_chunk_bytes(text.size())));
     } // the text is freed before the meshes are built: the peak holds one of them, not both
     Scene scene;
     const std::vector<int> materials = add_materials(*obj, &files, path, textures, scene);
@@ -785,13 +974,19 @@ Scene load_obj(const std::string& path, const ReadLimits& limits, const ImageLim
 }
 
 Scene parse_obj(std::string_view text, const std::string& path, const ReferencedFiles* files, const ImageLimits& textures) {
-    Parser obj(text, path, files);
-    obj.run();
+    return detail::parse_obj_in_pieces(text, path, files, textures, default_chunk_bytes(text.size()));
+}
+
+namespace detail {
+Scene parse_obj_in_pieces(std::string_view text, const std::string& path, const ReferencedFiles* files,
+                          const ImageLimits& textures, std::size_t piece_bytes) {
+    const Parser obj = parse_text(text, path, files, piece_bytes);
     Scene scene;
     const std::vector<int> materials = add_materials(obj, files, path, textures, scene);
     build_meshes(obj, materials, scene);
     return scene;
 }
+} // namespace detail
 
 Scene parse_obj(std::string_view text, const std::string& path) { return parse_obj(text, path, nullptr); }
 
