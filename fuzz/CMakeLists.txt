@@ -2,7 +2,11 @@
 # docs/RELIABILITY.md). The library is built with ASan + UBSan and coverage instrumentation.
 foreach(h fuzz_image fuzz_obj fuzz_gltf fuzz_cli_values fuzz_encode fuzz_render_options)
   add_executable(${h} ${h}.cpp)
-  target_link_libraries(${h} PRIVATE glance)
+  if(h STREQUAL fuzz_obj) # it holds the parse in pieces to the one pass: an internal of the scene module
+    target_link_libraries(${h} PRIVATE glance_internal)
+  else()
+    target_link_libraries(${h} PRIVATE glance)
+  endif()
   target_compile_options(${h} PRIVATE -fsanitize=fuzzer)
   target_link_options(${h} PRIVATE -fsanitize=fuzzer)
 endforeach()

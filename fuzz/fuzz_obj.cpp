@@ -13,6 +13,8 @@
 #include <glance/file_access.h>
 #include <glance/scene.h>
 
+#include "scene/obj.h" // detail::parse_obj_in_pieces (glance_internal)
+
 #include "tiny_png.h"
 
 #include <cstddef>

@@ -145,13 +145,6 @@ GLANCE_API Scene load_gltf(const std::string& path, const ReadLimits& limits = {
 GLANCE_API Scene parse_obj(std::string_view text, const std::string& name);
 GLANCE_API Scene parse_obj(std::string_view text, const std::string& name, const ReferencedFiles* files,
                            const ImageLimits& textures = {});
-namespace detail {
-/// parse_obj with the text read in pieces of about piece_bytes on all cores (the loaders choose
-/// the size by the text's; tests and the fuzz harness choose small pieces, to hold them to the
-/// result of one pass).
-GLANCE_API Scene parse_obj_in_pieces(std::string_view text, const std::string& name, const ReferencedFiles* files,
-                                     const ImageLimits& textures, std::size_t piece_bytes);
-} // namespace detail
 /// A .gltf's external buffers and images are read through files (the policy, rooted at the
 /// model's folder); with files null only embedded (data: or GLB) buffers and images are allowed.
 GLANCE_API Scene parse_gltf(const std::vector<unsigned char>& bytes, const std::string& name, bool binary,

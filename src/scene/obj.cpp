@@ -15,6 +15,7 @@
 #include "glance/file_access.h"
 #include "glance/scene.h"
 #include "scene/mtl.h"
+#include "scene/obj.h"
 #include "scene/quote.h"
 #include "scene/texture.h"
 
@@ -81,58 +82,70 @@ struct UsedMaterial {
 };
 
 /// Corners in blocks (no reallocation, no copying as the file grows). A face never straddles two
-/// blocks: it starts a new block when fewer than kMaxPolygon slots are left; each block keeps how
-/// many corners it holds, which the reader follows. Blocks double from 64 Ki corners to 4 MiB
-/// each: a small model touches little memory, and a big one gets blocks large enough for huge
-/// pages (app/huge_pages.cpp). The blocks of a later chunk's store are moved, not copied, onto
-/// the end of an earlier one's (append).
+/// blocks; each block keeps how many corners it holds, which the reader follows. A block of faces
+/// without texture coordinates or normals (a scan's "f 1 2 3") keeps only the position index, a
+/// third of the memory; the first face with either starts a block of whole corners. Blocks
+/// double from 64 Ki corners to 4 MiB each: a small model touches little memory, and a big one
+/// gets blocks large enough for huge pages (app/huge_pages.cpp). The blocks of a later piece's
+/// store are moved, not copied, onto the end of an earlier one's (append).
 constexpr std::size_t kFirstBlock = std::size_t(1) << 16;
-constexpr std::size_t kLargestBlock = (std::size_t(4) << 20) / sizeof(Corner);
-std::size_t block_size(std::size_t block) {
-    return block >= 6 ? kLargestBlock : std::min(kFirstBlock << block, kLargestBlock);
+std::size_t block_size(std::size_t block, std::size_t corner_bytes) {
+    const std::size_t largest = (std::size_t(4) << 20) / corner_bytes;
+    return block >= 6 ? largest : std::min(kFirstBlock << block, largest);
 }
 class CornerStore {
   public:
-    /// Room for kMaxPolygon corners of the next face.
-    Corner* next_face() {
-        if (blocks_.empty() || blocks_.back().size - blocks_.back().used < kMaxPolygon) {
-            const std::size_t size = block_size(blocks_.size());
-            blocks_.push_back({std::unique_ptr<Corner[]>(new Corner[size]), size, 0});
+    /// The face's n corners (n <= kMaxPolygon); with_attributes: some corner has a vt or a vn.
+    void add_face(const Corner* c, std::size_t n, bool with_attributes) {
+        if (blocks_.empty() || blocks_.back().size - blocks_.back().used < n || (with_attributes && !blocks_.back().whole)) {
+            const bool whole = with_attributes;
+            const std::size_t size = block_size(blocks_.size(), whole ? sizeof(Corner) : sizeof(std::uint32_t));
+            Block b{whole ? std::unique_ptr<Corner[]>(new Corner[size]) : nullptr,
+                    whole ? nullptr : std::unique_ptr<std::uint32_t[]>(new std::uint32_t[size]), size, 0, whole};
+            blocks_.push_back(std::move(b));
         }
-        return blocks_.back().corners.get() + blocks_.back().used;
+        Block& b = blocks_.back();
+        if (b.whole) std::copy_n(c, n, b.corners.get() + b.used);
+        else
+            for (std::size_t k = 0; k < n; ++k) b.positions[b.used + k] = c[k].v;
+        b.used += n;
     }
-    void commit(std::size_t n) { blocks_.back().used += n; }
     void append(CornerStore&& later) {
         for (Block& b : later.blocks_) blocks_.push_back(std::move(b));
         later.blocks_.clear();
     }
-    std::size_t blocks() const { return blocks_.size(); }
-    const Corner* block(std::size_t i) const { return blocks_[i].corners.get(); }
-    std::size_t used(std::size_t i) const { return blocks_[i].used; }
 
   private:
+    friend class CornerReader;
     struct Block {
-        std::unique_ptr<Corner[]> corners;
+        std::unique_ptr<Corner[]> corners;          // whole corners, or
+        std::unique_ptr<std::uint32_t[]> positions; // position indices only (vt, vn: none)
         std::size_t size, used;
+        bool whole;
     };
     std::vector<Block> blocks_;
 };
 class CornerReader {
   public:
     explicit CornerReader(const CornerStore& store) : store_(store) {}
+    /// The next face's n corners (valid until the next call).
     const Corner* next_face(std::size_t n) {
-        while (block_ == std::size_t(-1) || used_ + n > store_.used(block_)) {
+        while (block_ == std::size_t(-1) || used_ + n > store_.blocks_[block_].used) {
             ++block_;
             used_ = 0;
         }
-        const Corner* c = store_.block(block_) + used_;
+        const CornerStore::Block& b = store_.blocks_[block_];
+        const std::size_t at = used_;
         used_ += n;
-        return c;
+        if (b.whole) return b.corners.get() + at;
+        for (std::size_t k = 0; k < n; ++k) face_[k] = {b.positions[at + k], kNone, kNone};
+        return face_;
     }
 
   private:
     const CornerStore& store_;
     std::size_t block_ = std::size_t(-1), used_ = 0;
+    Corner face_[kMaxPolygon];
 };
 
 /// What a piece of the text holds, counted without parsing it (Parser::census): as many
@@ -248,6 +261,7 @@ class Parser {
     std::size_t line_ = 1;
     std::size_t base_[3] = {0, 0, 0}; // v, vt, vn before this parser's piece (continue_after)
     bool later_piece_ = false, diverged_ = false;
+    Corner face_[kMaxPolygon]; // the face being read, before it goes to the corner store
     std::vector<ForwardRef> forward_;
     long long forward_max_[3] = {0, 0, 0};
     bool mtllib_seen_ = false;
@@ -441,7 +455,8 @@ class Parser {
     }
 
     void face() {
-        Corner* out = corners.next_face();
+        Corner* out = face_;
+        bool with_attributes = false;
         std::size_t n = 0; // corners past kMaxPolygon are read (and checked), not kept
         for (;;) {
             skip_blanks();
@@ -463,12 +478,13 @@ class Parser {
             }
             if (!delimiter(p_)) [[unlikely]]
                 bad_corner(start, std::errc::invalid_argument);
+            with_attributes = with_attributes || c.vt != kNone || c.vn != kNone;
             if (n < kMaxPolygon) out[n] = c;
             ++n;
         }
         if (n < 3 || n > kMaxPolygon) [[unlikely]]
             bad_face_size(n);
-        corners.commit(n);
+        corners.add_face(out, n, with_attributes);
         corner_count += n;
         face_sizes.push_back(std::uint16_t(n));
     }

@@ -6,6 +6,8 @@
 #include <glance/error.h>
 #include <glance/scene.h>
 
+#include "scene/obj.h"
+
 #include <gtest/gtest.h>
 
 #include <cstring>
