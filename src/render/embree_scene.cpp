@@ -51,6 +51,10 @@ void build_embree_scene(const Scene& scene, SceneAccel::Impl& es) {
     rtcSetDeviceErrorFunction(es.device, ignore_embree_error, nullptr);
     es.scene = rtcNewScene(es.device);
     rtcSetSceneBuildQuality(es.scene, RTC_BUILD_QUALITY_MEDIUM);
+    // Compact leaves index the shared vertex buffers instead of copying four triangles' vertices:
+    // the dragon's BVH 40 MiB smaller, built no slower, traced as fast, the same pixels
+    // (bench/README.md, "What each change bought").
+    rtcSetSceneFlags(es.scene, RTC_SCENE_FLAG_COMPACT);
     unsigned id = 0;
     for (const Mesh& mesh : scene.meshes) {
         RTCGeometry g = rtcNewGeometry(es.device, RTC_GEOMETRY_TYPE_TRIANGLE);
