@@ -131,9 +131,10 @@ void compute_smooth_normals(Mesh& mesh, LoadReport& report) {
 }
 
 namespace {
-// What rendering will add: Embree's copy of the vertices and indices and its BVH, about 100
-// bytes a triangle at high build quality (Embree 3 documentation, "Memory"), besides the mesh
-// itself (24 bytes a vertex, 12 a triangle) and what its surfaces carry (uvs, colours, texels).
+// What rendering will add: Embree's BVH, about 100 bytes a triangle at high build quality
+// (Embree 3 documentation, "Memory"; glance's compact leaves over the mesh's own vertices and
+// indices take less, so this is a bound), besides the mesh itself (24 bytes a vertex, 12 a
+// triangle) and what its surfaces carry (uvs, colours, texels).
 void check_memory_need(std::uint64_t triangles, std::uint64_t vertices, double surface_bytes, const std::string& name,
                        double available_bytes) {
     const double need = double(triangles) * 112.0 + double(vertices) * 36.0 + surface_bytes;
