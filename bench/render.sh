@@ -117,19 +117,42 @@ goals() { # the goals of bench/README.md, each with this run's figure
   printf "| standard scene within 2x of its irreducible parts (start %.3f + floor %.3f + BVH %.3f + reading %.3f = %.3f s) | %.2fx | %s |\n" \
     "$(median start)" "$(stage standard-floor trace)" "$(stage standard bvh)" "$(median read-inputs)" "$irreducible" \
     "$(echo "$whole / $irreducible" | bc -l)" "$(met "$whole / $irreducible <= 2")"
+  # glance against a peer and against the baseline in alternated pairs (time_pair), the median of
+  # the pairs' ratios: the tables' medians come from runs minutes apart, and this machine's speed
+  # moves by 10-20% from one minute to the next. The tables' ratio is shown beside.
+  cmd_g1=("$glance" "${std[@]}" -o "$work/pair-glance.png")
+  paired_ratio() { # NAME PAIRS: median of the pairs' ratios NAME / g1
+    : >"$work/ratio-$1"
+    for k in $(seq "$2"); do
+      time_pair "$k" g1 "$1"
+      echo "$(cat "$work/$1.wall") / $(cat "$work/g1.wall")" | bc -l >>"$work/ratio-$1"
+    done
+    stats <"$work/ratio-$1" | cut -d' ' -f1
+  }
   for peer in povray:15 f3d:30; do
     local name=${peer%%:*} want=${peer##*:}
     if [ -f "$work/$name.wall" ]; then
-      printf "| standard scene >= %sx faster than %s (whole process) | %.1fx | %s |\n" "$want" "$name" \
-        "$(echo "$(median "$name") / $whole" | bc -l)" "$(met "$(median "$name") / $whole >= $want")"
+      if [ "$name" = povray ]; then cmd_p1=("${cmd_povray[@]}"); else cmd_p1=("${cmd_f3d[@]}"); fi
+      local pr tr
+      pr=$(paired_ratio p1 "$runs") tr=$(echo "$(median "$name") / $whole" | bc -l)
+      printf "| standard scene >= %sx faster than %s (whole process; median of %s alternated pairs' ratios) | %.1fx (the tables' medians: %.1fx) | %s |\n" \
+        "$want" "$name" "$runs" "$pr" "$tr" "$(met "$pr >= $want")"
     else
       printf "| standard scene >= %sx faster than %s (whole process) | not measured (--peers, %s not installed) | - |\n" "$want" "$name" "$name"
     fi
   done
-  local dragon_base=1.284 dragon_base_what="1.284 s, bench/README.md's figure of 2026-12-13"
-  if [ -n "$baseline" ]; then dragon_base=$(median base-dragon) dragon_base_what="the baseline's $(median base-dragon) s, this run"; fi
-  printf "| dragon >= 3x faster than before (%s) | %.2fx (%s s) | %s |\n" "$dragon_base_what" \
-    "$(echo "$dragon_base / $(median dragon)" | bc -l)" "$(median dragon)" "$(met "$dragon_base / $(median dragon) >= 3")"
+  if [ -n "$baseline" ]; then
+    read -r -a dargs <<<"${scene_args[dragon]}"
+    cmd_g1=("$glance" "${dargs[@]}" -o "$work/pair-dragon.png")
+    cmd_b1=("$baseline/glance" "${dargs[@]}" -o "$work/pair-base-dragon.png")
+    local dr
+    dr=$(paired_ratio b1 "$runs")
+    printf "| dragon >= 3x faster than before (the baseline, this run; median of %s alternated pairs' ratios) | %.2fx (the tables' medians: %.2fx, %s s against %s s) | %s |\n" \
+      "$runs" "$dr" "$(echo "$(median base-dragon) / $(median dragon)" | bc -l)" "$(median dragon)" "$(median base-dragon)" "$(met "$dr >= 3")"
+  else
+    printf "| dragon >= 3x faster than before (1.284 s, bench/README.md's figure of 2026-12-13) | %.2fx (%s s) | %s |\n" \
+      "$(echo "1.284 / $(median dragon)" | bc -l)" "$(median dragon)" "$(met "1.284 / $(median dragon) >= 3")"
+  fi
   for scene in standard dragon; do
     # In pairs (time_pair), the median of the pairs' ratios: the table's two medians come from
     # runs minutes apart.
@@ -282,11 +305,14 @@ peer_row() { # NAME
     "$(echo "$whole / $g_whole" | bc -l)" "$(echo "$frame / $g_frame" | bc -l)"
 }
 if command -v povray >/dev/null; then
-  (cd "$work" && time_cmd povray "${pov[@]}" "+I$work/standard.pov" "+O$work/pov.png" && time_cmd povray-trivial "${pov[@]}" +W16 +H16 "+I$work/trivial.pov" "+O$work/pt.png")
+  cmd_povray=(env -C "$work" "${pov[@]}" "+I$work/standard.pov" "+O$work/pov.png")
+  time_cmd povray "${cmd_povray[@]}"
+  time_cmd povray-trivial env -C "$work" "${pov[@]}" +W16 +H16 "+I$work/trivial.pov" "+O$work/pt.png"
   peer_row povray
 fi
 if command -v f3d >/dev/null && command -v xvfb-run >/dev/null; then
-  time_cmd f3d "${f3d[@]}" --hdri="$data/env/city.hdr" --output="$work/f3d.png" "$data/mesh/bunny.obj"
+  cmd_f3d=("${f3d[@]}" --hdri="$data/env/city.hdr" --output="$work/f3d.png" "$data/mesh/bunny.obj")
+  time_cmd f3d "${cmd_f3d[@]}"
   printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n' >"$work/tri.obj"
   time_cmd f3d-trivial "${f3d[@]}" --resolution=16,16 --output="$work/f3dt.png" "$work/tri.obj"
   peer_row f3d
