@@ -97,7 +97,9 @@ class CornerStore {
   public:
     /// The face's n corners (n <= kMaxPolygon); with_attributes: some corner has a vt or a vn.
     void add_face(const Corner* c, std::size_t n, bool with_attributes) {
-        if (blocks_.empty() || blocks_.back().size - blocks_.back().used < n || (with_attributes && !blocks_.back().whole)) {
+        const bool fits = !blocks_.empty() && blocks_.back().size - blocks_.back().used >= n &&
+                          (blocks_.back().whole || !with_attributes);
+        if (!fits) {
             const bool whole = with_attributes;
             const std::size_t size = block_size(blocks_.size(), whole ? sizeof(Corner) : sizeof(std::uint32_t));
             Block b{whole ? std::unique_ptr<Corner[]>(new Corner[size]) : nullptr,
@@ -190,8 +192,9 @@ class Parser {
         return c;
     }
     /// This parser reads a later piece of the file, with `before` the census of all the text
-    /// before it and `piece` its own: indices resolve and lines are numbered as in one pass over the whole file. The
-    /// piece must hold no stateful statement (one would be skipped and the piece marked diverged).
+    /// before it and `piece` its own: indices resolve and lines are numbered as in one pass over
+    /// the whole file. The piece must hold no stateful statement (one would be skipped and the
+    /// piece marked diverged).
     void continue_after(const Census& before, const Census& piece) {
         for (int k = 0; k < 3; ++k) base_[k] = before.counts[k];
         line_ = 1 + before.lines;
@@ -777,14 +780,16 @@ void rethrow_first(const std::vector<std::exception_ptr>& errors) {
         if (e) std::rethrow_exception(e);
 }
 
-/// Pass 1 over the whole text, on all cores when it is large (docs/ARCHITECTURE.md, "OBJ").
+/// Pass 1 over the whole text, on all cores when it is large (docs/ARCHITECTURE.md, "OBJ, in
+/// pieces").
 /// A census of each piece (parse()'s own dispatch, counting) gives every piece the vertices,
 /// texture coordinates, normals and lines before it, so each parses alone exactly as one pass
 /// over the file would: the same indices, the same errors at the same lines, the first in file
 /// order reported. Statements that carry state to later lines (o, g, usemtl, mtllib) are read in
 /// order: everything up to the piece holding the last of them is one piece for the first parser.
 /// Should a piece read other than its census said, the file is parsed again in one pass.
-Parser parse_text(std::string_view text, const std::string& name, const ReferencedFiles* files, std::size_t chunk_bytes) {
+Parser parse_text(std::string_view text, const std::string& name, const ReferencedFiles* files,
+                  std::size_t chunk_bytes) {
     if (text.size() >= 3 && text.compare(0, 3, "\xEF\xBB\xBF") == 0) text.remove_prefix(3); // UTF-8 BOM
     const auto one_pass = [&] {
         Parser obj(name, files);
@@ -796,7 +801,8 @@ Parser parse_text(std::string_view text, const std::string& name, const Referenc
     if (pieces.size() < 2) return one_pass();
 
     std::vector<Census> census(pieces.size());
-    tbb::parallel_for(std::size_t(0), pieces.size(), [&](std::size_t i) { census[i] = Parser(name, nullptr).census(pieces[i]); });
+    tbb::parallel_for(std::size_t(0), pieces.size(),
+                      [&](std::size_t i) { census[i] = Parser(name, nullptr).census(pieces[i]); });
     std::size_t first = pieces.size() - 1; // the last piece with a stateful statement, or 0
     while (first > 0 && !census[first].stateful) --first;
     if (first + 1 == pieces.size()) return one_pass();
