@@ -156,6 +156,15 @@ struct Census {
     std::size_t counts[3] = {0, 0, 0}; // v, vt, vn (by Kind)
     std::size_t faces = 0, lines = 0;
     bool stateful = false; // o, g, usemtl or mtllib: statements whose effect reaches later lines
+
+    /// The census of this text followed by the other's (the counts and lines add up).
+    Census& operator+=(const Census& next) {
+        for (int k = 0; k < 3; ++k) counts[k] += next.counts[k];
+        faces += next.faces;
+        lines += next.lines;
+        stateful = stateful || next.stateful;
+        return *this;
+    }
 };
 
 /// Pass 1: the text into positions, normals, texture coordinates and faces (corners resolved to
@@ -811,19 +820,13 @@ Parser parse_text(std::string_view text, const std::string& name, const Referenc
     Parser obj(name, files);
     const std::string_view head(text.data(), std::size_t(pieces[first].data() + pieces[first].size() - text.data()));
     Census before;
-    for (std::size_t i = 0; i <= first; ++i) {
-        for (int k = 0; k < 3; ++k) before.counts[k] += census[i].counts[k];
-        before.faces += census[i].faces;
-        before.lines += census[i].lines;
-    }
+    for (std::size_t i = 0; i <= first; ++i) before += census[i];
     const Census head_census = before;
     std::vector<Parser> later;
     later.reserve(pieces.size() - first - 1);
     for (std::size_t i = first + 1; i < pieces.size(); ++i) {
         later.emplace_back(name, nullptr).continue_after(before, census[i]);
-        for (int k = 0; k < 3; ++k) before.counts[k] += census[i].counts[k];
-        before.faces += census[i].faces;
-        before.lines += census[i].lines;
+        before += census[i];
     }
     obj.reserve(before); // the whole file's: the later pieces are appended without growing
     std::vector<std::exception_ptr> errors(later.size() + 1);
@@ -979,6 +982,13 @@ void build_meshes(const Parser& obj, const std::vector<int>& material_index, Sce
         if (!mesh.indices.empty()) scene.meshes.push_back(std::move(mesh));
     }
 }
+/// Pass 1's result into a scene: the materials its meshes use, then the meshes.
+Scene scene_of(const Parser& obj, const ReferencedFiles* files, const std::string& name, const ImageLimits& textures) {
+    Scene scene;
+    const std::vector<int> materials = add_materials(obj, files, name, textures, scene);
+    build_meshes(obj, materials, scene);
+    return scene;
+}
 } // namespace
 
 Scene load_obj(const std::string& path, const ReadLimits& limits, const ImageLimits& textures) {
@@ -989,10 +999,7 @@ Scene load_obj(const std::string& path, const ReadLimits& limits, const ImageLim
         const std::string_view text(reinterpret_cast<const char*>(bytes.data()), bytes.size());
         obj.emplace(parse_text(text, path, &files, default_chunk_bytes(text.size())));
     } // the text is freed before the meshes are built: the peak holds one of them, not both
-    Scene scene;
-    const std::vector<int> materials = add_materials(*obj, &files, path, textures, scene);
-    build_meshes(*obj, materials, scene);
-    return scene;
+    return scene_of(*obj, &files, path, textures);
 }
 
 Scene parse_obj(std::string_view text, const std::string& path, const ReferencedFiles* files, const ImageLimits& textures) {
@@ -1002,11 +1009,7 @@ Scene parse_obj(std::string_view text, const std::string& path, const Referenced
 namespace detail {
 Scene parse_obj_in_pieces(std::string_view text, const std::string& path, const ReferencedFiles* files,
                           const ImageLimits& textures, std::size_t piece_bytes) {
-    const Parser obj = parse_text(text, path, files, piece_bytes);
-    Scene scene;
-    const std::vector<int> materials = add_materials(obj, files, path, textures, scene);
-    build_meshes(obj, materials, scene);
-    return scene;
+    return scene_of(parse_text(text, path, files, piece_bytes), files, path, textures);
 }
 } // namespace detail
 
