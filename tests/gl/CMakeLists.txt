@@ -20,3 +20,9 @@ target_compile_definitions(test_gl PRIVATE GLANCE_SHADER_DIR="${PROJECT_SOURCE_D
 
 # c. The OpenGL backend (glance_gl, docs/GL.md) against the CPU's render, and through the CLI.
 glance_test(test_gl_render LINK glance_gl test_gl_render.cpp)
+
+# d. GlRenderer's strong guarantee: refused scenes, maps and films leave the picture as it was
+#    (byte for byte), and a property test over random sequences of good and bad calls. Linked to
+#    the internal copy for the headless context of gl_harness.h.
+glance_test(test_gl_renderer LINK glance_gl_internal gl_harness.cpp test_gl_renderer.cpp)
+target_compile_definitions(test_gl_renderer PRIVATE GLANCE_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders")
