@@ -41,6 +41,7 @@ int do_view(const RenderArgs& a, const ViewArgs& v) {
                        .spin = spin,
                        .drops = v.drops,
                        .keys = v.keys,
+                       .drags = {},
                        .timings = a.timings,
                        .quiet = a.quiet};
     return view::run(std::move(view));

@@ -27,6 +27,7 @@
 
 #include <dlfcn.h>
 #include <link.h>
+#include <sys/stat.h>
 
 #include <algorithm>
 #include <chrono>
@@ -35,6 +36,7 @@
 #include <filesystem>
 #include <memory>
 #include <numeric>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -89,13 +91,15 @@ class Viewer {
     int run();
 
   private:
-    // Input, from GLFW's callbacks (installed before ImGui's, which chains to them).
+    // Input, from GLFW's callbacks (installed before ImGui's, which chains to them), and from
+    // the scripted steps through the same handlers.
     static Viewer& of(GLFWwindow* w) { return *static_cast<Viewer*>(glfwGetWindowUserPointer(w)); }
     void on_key(int key, int mods);
     void on_cursor(double x, double y);
-    void on_button(int button, int action);
+    void on_button(int button, int action, int mods);
     void on_scroll(double dy);
     void on_drop(int count, const char** paths);
+    void drag(const ViewJob::Drag& d);
 
     std::string title() const { return "glance view - " + printable(job_.model_name) + " under " + printable(job_.env_name); }
     void size_framebuffer(int width, int height);
@@ -104,7 +108,19 @@ class Viewer {
     void frame_model();
     void camera_changed();
     void look_changed();
-    void environment_changed(bool map_changed);
+    bool environment_changed(const RenderSettings& next, bool upload_map);
+
+    /// A new map for the renderer, with the range and rotation it was made with.
+    struct MapChange {
+        std::unique_ptr<Environment> env;
+        bool upload = true;
+        EnvRange range = EnvRange::Hdr;
+        float rotate = 0.0f;
+    };
+    bool commit(const RenderSettings& next, const Scene* scene, MapChange map, const std::string& source = {});
+    void revert();
+    void pass_refused(bool restarting);
+    void sync_panel();
     void screenshot(const std::string& path);
     void report(const std::string& message, bool error);
     void draw_panel();
@@ -115,19 +131,32 @@ class Viewer {
     GLFWwindow* window_ = nullptr;
     std::unique_ptr<GlRenderer> renderer_;
 
-    // What the view shows: the settings (film size = the framebuffer), the maps, the camera.
+    // What the view shows. settings_ (film size = the framebuffer) and range_, rotate_ and
+    // orbit_ are what the panel and the input edit; a change is committed (commit) or set back
+    // (revert) at once. accepted_ is the last change committed, rendered_ that of the last pass
+    // the renderer drew.
+    struct Shown {
+        ValidSettings settings;
+        Orbit orbit;
+        bool orbit_used = false;
+    };
     RenderSettings settings_;
-    std::optional<ValidSettings> valid_; ///< settings_ as last accepted
+    std::optional<Shown> accepted_, rendered_;
     WriteOptions output_;
     Environment hdr_;                 ///< as loaded (turned by the initial rotation)
     std::optional<Environment> ldr_;  ///< its 8-bit version, made when first needed
-    Environment current_;             ///< what the renderer draws: hdr_ or ldr_, turned by rotate_
-    EnvRange range_;
-    float rotate_ = 0.0f, initial_rotate_ = 0.0f;
+    /// What the renderer draws, and refers to: hdr_ or ldr_, turned by current_rotate_. On the
+    /// heap, so that a new one is made aside and the old one stays where the renderer points
+    /// until the renderer has taken the new one.
+    std::unique_ptr<Environment> current_;
+    EnvRange range_, current_range_;
+    float rotate_ = 0.0f, current_rotate_ = 0.0f, initial_rotate_ = 0.0f;
     Camera initial_camera_;
     Orbit orbit_;
     bool orbit_used_ = false; ///< false: the camera is exactly the one given (as render places it)
     bool restart_ = true;     ///< the next pass is pass 0
+    bool blocked_ = false;    ///< a pass was refused with nothing to go back to: none until the next change
+    std::pair<int, int> refused_size_{0, 0}; ///< a window size whose pass was refused: not tried again
 
     // The panel's own state for what RenderSettings holds in other forms.
     int surface_mode_ = 0; ///< 0 IOR, 1 F0, 2 named material
@@ -136,10 +165,14 @@ class Viewer {
     bool show_panel_ = true;
     std::string message_;
     bool message_is_error_ = false;
+    bool scripted_ = false; ///< running the command line's steps: their errors set the exit status
+    int script_errors_ = 0;
 
-    // Input state.
+    // Input state: the cursor as the last cursor event placed it (never re-read: events that
+    // arrive together, a whole quick drag within one frame, each count where they happened).
     double last_x_ = 0.0, last_y_ = 0.0;
     bool turning_ = false, panning_ = false;
+    bool left_pans_ = false; ///< the left button was pressed with shift: a pan
     std::vector<std::string> dropped_;
 
     // Frame times.
@@ -150,17 +183,11 @@ class Viewer {
 
 Viewer::Viewer(ViewJob job)
     : job_(std::move(job)), settings_(job_.settings), output_(job_.output), hdr_(std::move(job_.env)),
-      current_(job_.range == EnvRange::Ldr ? hdr_.to_ldr() : hdr_), range_(job_.range), rotate_(job_.env_rotate),
+      current_(std::make_unique<Environment>(job_.range == EnvRange::Ldr ? hdr_.to_ldr() : hdr_)), range_(job_.range),
+      current_range_(job_.range), rotate_(job_.env_rotate), current_rotate_(job_.env_rotate),
       initial_rotate_(job_.env_rotate), initial_camera_(job_.settings.camera), orbit_(orbit_of(job_.settings.camera)) {
-    if (range_ == EnvRange::Ldr) ldr_ = current_;
-    if (settings_.look.material.conductor) surface_mode_ = 2;
-    else if (settings_.look.material.f0) surface_mode_ = 1;
-    if (surface_mode_ == 2) { // which named metal: the one whose index the material holds
-        const auto all = optical_materials();
-        for (std::size_t i = 0; i < all.size(); ++i)
-            if (all[i].conductor && all[i].eta == settings_.look.material.conductor->eta) material_index_ = int(i);
-    }
-    background_mode_ = int(settings_.film.background.kind);
+    if (range_ == EnvRange::Ldr) ldr_ = *current_;
+    sync_panel();
 
     glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
     glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
@@ -174,13 +201,15 @@ Viewer::Viewer(ViewJob job)
     glfwMakeContextCurrent(window_);
     glfwSwapInterval(job_.frames > 0 ? 0 : 1); // scripts and benchmarks run unthrottled
     size_framebuffer(settings_.film.width, settings_.film.height);
+    glfwGetCursorPos(window_, &last_x_, &last_y_); // once: from here on the cursor events say where it is
 
     glfwSetWindowUserPointer(window_, this);
     glfwSetKeyCallback(window_, [](GLFWwindow* w, int key, int, int action, int mods) {
         if (action == GLFW_PRESS && !ImGui::GetIO().WantCaptureKeyboard) of(w).on_key(key, mods);
     });
     glfwSetCursorPosCallback(window_, [](GLFWwindow* w, double x, double y) { of(w).on_cursor(x, y); });
-    glfwSetMouseButtonCallback(window_, [](GLFWwindow* w, int button, int action, int) { of(w).on_button(button, action); });
+    glfwSetMouseButtonCallback(
+        window_, [](GLFWwindow* w, int button, int action, int mods) { of(w).on_button(button, action, mods); });
     glfwSetScrollCallback(window_, [](GLFWwindow* w, double, double dy) {
         if (!ImGui::GetIO().WantCaptureMouse) of(w).on_scroll(dy);
     });
@@ -200,7 +229,7 @@ Viewer::Viewer(ViewJob job)
     ImGui_ImplOpenGL3_Init("#version 330 core");
     pin_loaded_libraries(); // now that the window, its context and the driver exist
 
-    renderer_ = std::make_unique<GlRenderer>(job_.scene, current_);
+    renderer_ = std::make_unique<GlRenderer>(job_.scene, *current_);
     look_changed();
 }
 
@@ -224,10 +253,13 @@ void Viewer::size_framebuffer(int width, int height) {
                       std::max(1, int(std::lround(double(height) * wh / fh))));
 }
 
+// An error of a scripted step (or of anything during a --frames run) makes the exit status 1,
+// whatever the steps after it do. -q silences the rest, not errors.
 void Viewer::report(const std::string& message, bool error) {
     message_ = printable(message);
     message_is_error_ = error;
-    if (!job_.quiet) std::fprintf(stderr, "glance view: %s\n", message_.c_str());
+    if (error && (scripted_ || job_.frames > 0)) ++script_errors_;
+    if (!job_.quiet || error) std::fprintf(stderr, "glance view: %s\n", message_.c_str());
 }
 
 // ---- Input ------------------------------------------------------------------------------------
@@ -250,13 +282,18 @@ void Viewer::on_key(int key, int mods) {
     }
 }
 
-void Viewer::on_button(int button, int action) {
+// The press starts where the last cursor event put the cursor, and shift is the event's own:
+// re-reading the live cursor here would lose a drag whose press, moves and release arrive
+// within one frame (the moves would count from where the cursor is now, after them).
+void Viewer::on_button(int button, int action, int mods) {
     const bool press = action == GLFW_PRESS;
     if (press && ImGui::GetIO().WantCaptureMouse) return;
-    glfwGetCursorPos(window_, &last_x_, &last_y_);
-    const bool shift = glfwGetKey(window_, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS || glfwGetKey(window_, GLFW_KEY_RIGHT_SHIFT) == GLFW_PRESS;
-    if (button == GLFW_MOUSE_BUTTON_LEFT && !shift) turning_ = press;
-    else if (button == GLFW_MOUSE_BUTTON_RIGHT || button == GLFW_MOUSE_BUTTON_MIDDLE || button == GLFW_MOUSE_BUTTON_LEFT) panning_ = press;
+    if (button == GLFW_MOUSE_BUTTON_LEFT) {
+        if (press) left_pans_ = (mods & GLFW_MOD_SHIFT) != 0; // the release ends what the press began
+        (left_pans_ ? panning_ : turning_) = press;
+    } else if (button == GLFW_MOUSE_BUTTON_RIGHT || button == GLFW_MOUSE_BUTTON_MIDDLE) {
+        panning_ = press;
+    }
 }
 
 void Viewer::on_cursor(double x, double y) {
@@ -284,20 +321,122 @@ void Viewer::on_drop(int count, const char** paths) {
     for (int i = 0; i < count; ++i) dropped_.emplace_back(paths[i]);
 }
 
+// A scripted left drag: the press, the move and the release through the handlers the window's
+// events reach, all within one frame, as a quick drag arrives.
+void Viewer::drag(const ViewJob::Drag& d) {
+    on_cursor(d.x0, d.y0);
+    on_button(GLFW_MOUSE_BUTTON_LEFT, GLFW_PRESS, 0);
+    on_cursor(d.x1, d.y1);
+    on_button(GLFW_MOUSE_BUTTON_LEFT, GLFW_RELEASE, 0);
+}
+
 // ---- Changes ----------------------------------------------------------------------------------
+//
+// Every change of what the view shows (the look, the camera, the map's range or rotation, a
+// dropped model or map) is made aside and committed whole, or refused and reported with
+// everything as it was: the viewer's own state changes only after the renderer took its part.
+
+// The panel's fields for what RenderSettings holds in other forms, from settings_.
+void Viewer::sync_panel() {
+    const Material& m = settings_.look.material;
+    surface_mode_ = m.conductor ? 2 : m.f0 ? 1 : 0;
+    if (surface_mode_ == 2) { // which named metal: the one whose index the material holds
+        const auto all = optical_materials();
+        for (std::size_t i = 0; i < all.size(); ++i)
+            if (all[i].conductor && all[i].eta == m.conductor->eta) material_index_ = int(i);
+    }
+    background_mode_ = int(settings_.film.background.kind);
+}
+
+// The next settings, validated as render validates them against the scene and map they will be
+// drawn with (scene or map.env when given: a dropped model, a new map), then the renderer's part
+// (set_scene or set_environment, which take all or nothing), then the viewer's. Returns whether
+// the change was taken; a refused one is reported (naming source, the file dropped, if any) and
+// the edited fields are set back.
+bool Viewer::commit(const RenderSettings& next, const Scene* scene, MapChange map, const std::string& source) {
+    try {
+        ValidSettings valid(next);
+        const Scene& drawn = scene ? *scene : job_.scene;
+        const Environment& env = map.env ? *map.env : *current_;
+        check_camera_placement(next.camera, drawn.bounds());
+        // Refused here: e.g. a blend that does not apply to the material, the filter on a
+        // metallic file material.
+        const ShadingInputs inputs = resolve_shading(next.look, env);
+        (void)resolve_surfaces(drawn, next.look, inputs);
+        if (scene)
+            renderer_->set_scene(*scene);
+        else if (map.env)
+            renderer_->set_environment(*map.env, map.upload);
+        // Taken: the renderer now refers to map.env, and the old map may go.
+        if (map.env) {
+            current_ = std::move(map.env);
+            current_range_ = range_ = map.range;
+            current_rotate_ = rotate_ = map.rotate;
+        }
+        settings_ = next;
+        accepted_.emplace(Shown{std::move(valid), orbit_, orbit_used_});
+        restart_ = true;
+        blocked_ = false;
+        return true;
+    } catch (const std::exception& e) {
+        report(source.empty() ? std::string(e.what()) : source + ": " + e.what(), true);
+        revert();
+        return false;
+    }
+}
+
+// The edited fields back to the change last committed.
+void Viewer::revert() {
+    if (accepted_) {
+        const Film& film = accepted_->settings.get().film;
+        // A refused size is the window's: remembered, so that it is not tried again every frame.
+        if (settings_.film.width != film.width || settings_.film.height != film.height)
+            refused_size_ = {settings_.film.width, settings_.film.height};
+        settings_ = accepted_->settings.get();
+        orbit_ = accepted_->orbit;
+        orbit_used_ = accepted_->orbit_used;
+    }
+    range_ = current_range_;
+    rotate_ = current_rotate_;
+    sync_panel();
+}
+
+// The renderer refused a pass (targets it cannot allocate, a program that does not compile): it
+// still holds the sum of the last pass it drew, so the view goes back to that pass's settings
+// and goes on with them; with no sum to go back to (or a later pass of the same settings
+// refused), no pass is tried until the next change.
+void Viewer::pass_refused(bool restarting) {
+    const RenderSettings& refused = accepted_->settings.get();
+    if (restarting && rendered_ && renderer_->passes() > 0) {
+        const RenderSettings& was = rendered_->settings.get();
+        if (refused.film.width != was.film.width || refused.film.height != was.film.height)
+            refused_size_ = {refused.film.width, refused.film.height};
+        accepted_ = rendered_;
+        settings_ = was;
+        orbit_ = rendered_->orbit;
+        orbit_used_ = rendered_->orbit_used;
+        sync_panel();
+        restart_ = false;
+    } else {
+        blocked_ = true;
+    }
+}
 
 // The note's panels exactly as glance compare makes them (glance/note_panels.h): the blend and
 // the map's range; everything else stays.
 void Viewer::set_panel(int index) {
     const NotePanel panel = note_panels(settings_.look.material)[std::size_t(index)];
-    settings_.look.fresnel = panel.fresnel;
-    if (!has_sp_split(panel.fresnel.model)) settings_.look.polarizer_deg.reset(); // the note's panels have no filter
-    if (panel.range != range_) {
+    RenderSettings next = settings_;
+    next.look.fresnel = panel.fresnel;
+    if (!has_sp_split(panel.fresnel.model)) next.look.polarizer_deg.reset(); // the note's panels have no filter
+    bool taken = false;
+    if (panel.range != current_range_) {
         range_ = panel.range;
-        environment_changed(true);
+        taken = environment_changed(next, true);
+    } else {
+        taken = commit(next, nullptr, {});
     }
-    look_changed();
-    report(panel.label, false);
+    if (taken) report(panel.label, false);
 }
 
 void Viewer::frame_model() {
@@ -317,60 +456,85 @@ void Viewer::camera_changed() {
     look_changed();
 }
 
-// Every change of settings_ comes here: validated as render validates them; a refused change
-// is reported and undone.
-void Viewer::look_changed() {
+// A change of settings_ (the panel, the camera, the window's size).
+void Viewer::look_changed() { (void)commit(settings_, nullptr, {}); }
+
+// The map of range_ and rotate_ made aside (the 8-bit version made once and kept once taken),
+// committed with next.
+bool Viewer::environment_changed(const RenderSettings& next, bool upload_map) {
     try {
-        ValidSettings v(settings_);
-        const ShadingInputs inputs = resolve_shading(settings_.look, current_); // e.g. a blend that does not apply to the material
-        (void)resolve_surfaces(job_.scene, settings_.look, inputs); // e.g. the filter on a metallic file material
-        valid_.emplace(std::move(v));
-        restart_ = true;
-    } catch (const Error& e) {
+        std::optional<Environment> made_ldr;
+        if (range_ == EnvRange::Ldr && !ldr_) made_ldr = hdr_.to_ldr();
+        const Environment& base = range_ == EnvRange::Ldr ? (made_ldr ? *made_ldr : *ldr_) : hdr_;
+        MapChange map{std::make_unique<Environment>(rotate_ == initial_rotate_ ? base : base.rotated(rotate_)),
+                      upload_map, range_, rotate_};
+        if (!commit(next, nullptr, std::move(map))) return false;
+        if (made_ldr) ldr_ = std::move(made_ldr);
+        return true;
+    } catch (const std::exception& e) {
         report(e.what(), true);
-        if (valid_) settings_ = valid_->get();
+        revert();
+        return false;
     }
 }
 
-void Viewer::environment_changed(bool map_changed) {
-    if (range_ == EnvRange::Ldr && !ldr_) ldr_ = hdr_.to_ldr();
-    const Environment& base = range_ == EnvRange::Ldr ? *ldr_ : hdr_;
-    current_ = rotate_ == initial_rotate_ ? base : base.rotated(rotate_);
-    renderer_->set_environment(current_, map_changed);
-    restart_ = true;
-}
-
+// A file dropped on the window (or given to --drop): only a regular file, checked before it is
+// opened, since reading a FIFO with no writer, or a device, would block the window's thread.
 void Viewer::load_dropped(const std::string& path) {
     const std::string ext = lower_extension(path);
     const bool built_in = path == "sphere" || path == "torus" || path == "teapot";
     try {
+        struct stat st {};
+        if (!built_in && ::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
+            const FileKind kind = S_ISDIR(st.st_mode)    ? FileKind::Directory
+                                  : S_ISFIFO(st.st_mode) ? FileKind::Fifo
+                                  : S_ISCHR(st.st_mode)  ? FileKind::CharDevice
+                                  : S_ISBLK(st.st_mode)  ? FileKind::BlockDevice
+                                  : S_ISSOCK(st.st_mode) ? FileKind::Socket
+                                                         : FileKind::Other;
+            throw Error(path + ": is " + std::string(describe(kind)) +
+                        "; only a regular file can be dropped on the window (reading anything else could block it)");
+        }
         if (built_in || is_model_file(ext)) {
             Scene scene = load_scene(path, job_.read, settings_.film.limits);
             if (scene.bounds().radius() <= 0.0f && scene.spheres.empty()) throw Error(path + ": the model has no triangles");
-            renderer_->set_scene(scene);
+            // Framed afresh: the camera render places by default for it.
+            RenderSettings next = settings_;
+            const Camera framed = frame_bounds(scene.bounds(), next.camera.fov_deg,
+                                               float(next.film.width) / float(std::max(next.film.height, 1)));
+            next.camera.position = framed.position;
+            next.camera.look_at = framed.look_at;
+            orbit_ = orbit_of(next.camera);
+            orbit_used_ = false;
+            if (!commit(next, &scene, {}, path)) return;
             job_.scene = std::move(scene);
             job_.model_name = path;
-            frame_model();
-            report("loaded " + path, false);
         } else if (is_map_file(ext)) {
-            Environment env = load_environment(path, EnvRange::Hdr, 0.0f, settings_.film.limits, job_.read);
-            hdr_ = std::move(env);
-            ldr_.reset();
+            Environment loaded = load_environment(path, EnvRange::Hdr, 0.0f, settings_.film.limits, job_.read);
+            std::optional<Environment> ldr;
+            if (current_range_ == EnvRange::Ldr) ldr = loaded.to_ldr();
+            const Environment& base = ldr ? *ldr : loaded;
+            MapChange map{std::make_unique<Environment>(current_rotate_ == 0.0f ? base : base.rotated(current_rotate_)),
+                          true, current_range_, current_rotate_};
+            if (!commit(settings_, nullptr, std::move(map), path)) return;
+            hdr_ = std::move(loaded);
+            ldr_ = std::move(ldr);
             initial_rotate_ = 0.0f;
             job_.env_name = path;
-            environment_changed(true);
-            look_changed();
-            report("loaded " + path, false);
         } else {
             throw Error(path + ": not a model (.obj .gltf .glb) or an environment map (.hdr .exr .pfm .png .jpg)");
         }
         glfwSetWindowTitle(window_, title().c_str());
+        report("loaded " + path, false);
     } catch (const std::exception& e) {
-        // The view goes on with what it had; the renderer still holds the old scene or map.
+        // Refused before the renderer or the viewer changed: the view goes on as it was.
         report(e.what(), true);
+        revert();
     }
 }
 
+// The sum read back and written by the image writers, never over a file the view was made from:
+// the model, every file it named (its .mtl, textures, glTF buffers and images) and the map.
 void Viewer::screenshot(const std::string& given) {
     std::string path = given.empty() ? job_.screenshot : given;
     if (path.empty()) { // glance-view-1.png, -2, ... : never overwrites
@@ -378,6 +542,10 @@ void Viewer::screenshot(const std::string& given) {
         while (std::filesystem::exists(path));
     }
     try {
+        std::vector<std::string> inputs = job_.scene.files;
+        inputs.push_back(job_.model_name);
+        inputs.push_back(job_.env_name);
+        check_not_an_input(path, inputs);
         if (renderer_->passes() == 0) throw Error(path + ": nothing rendered yet");
         write_image(path, renderer_->resolve(), output_);
         report(fmt::format("wrote {} ({}x{}, {} samples)", path, settings_.film.width, settings_.film.height, renderer_->passes()),
@@ -545,27 +713,35 @@ void Viewer::draw_panel() {
     }
     ImGui::PopItemWidth();
     ImGui::End();
-    if (map) environment_changed(true);
-    else if (env) environment_changed(false);
-    if (look || env || map) look_changed();
+    if (map || env) {
+        (void)environment_changed(settings_, map); // with the look's edits of this frame
+    } else if (look) {
+        look_changed();
+    }
 }
 
 // ---- The loop ---------------------------------------------------------------------------------
 
 bool Viewer::render_frame(int width, int height) {
-    if (settings_.film.width != width || settings_.film.height != height) {
+    // At another size, the refused one may be tried again later.
+    if (refused_size_ != std::pair(width, height)) refused_size_ = {0, 0};
+    if ((settings_.film.width != width || settings_.film.height != height) &&
+        refused_size_ != std::pair(width, height)) {
         settings_.film.width = width;
         settings_.film.height = height;
         look_changed();
     }
-    const bool pass = valid_ && (restart_ || renderer_->passes() < valid_->get().film.spp);
+    const bool pass = accepted_ && !blocked_ && (restart_ || renderer_->passes() < accepted_->settings.get().film.spp);
     if (pass) {
+        const bool restarting = restart_;
         try {
-            renderer_->render_pass(*valid_, restart_ ? 0 : renderer_->passes());
+            renderer_->render_pass(accepted_->settings, restarting ? 0 : renderer_->passes());
+            if (restarting) rendered_ = accepted_;
+            restart_ = false;
         } catch (const Error& e) {
             report(e.what(), true);
+            pass_refused(restarting);
         }
-        restart_ = false;
     }
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glViewport(0, 0, width, height);
@@ -578,7 +754,8 @@ bool Viewer::render_frame(int width, int height) {
 int Viewer::run() {
     int frame = 0;
     while (!glfwWindowShouldClose(window_)) {
-        const bool still = !restart_ && valid_ && renderer_->passes() >= valid_->get().film.spp;
+        const bool still =
+            blocked_ || (!restart_ && accepted_ && renderer_->passes() >= accepted_->settings.get().film.spp);
         if (job_.frames == 0 && still && job_.spin == 0.0f && dropped_.empty()) glfwWaitEventsTimeout(0.5);
         else glfwPollEvents();
         for (const std::string& path : std::exchange(dropped_, {})) load_dropped(path);
@@ -607,20 +784,24 @@ int Viewer::run() {
             frame_ms_ = frame_times_.empty() ? ms : 0.9 * frame_ms_ + 0.1 * ms;
             if (frame > 0) frame_times_.push_back(ms); // the first includes start-up
         }
-        if (frame == 0) { // scripted input, as if given after the first frame
-            dropped_ = job_.drops;
+        if (frame == 0) { // the command line's steps, after the first frame: the drops, the keys, the drags
+            scripted_ = true;
+            for (const std::string& path : job_.drops) load_dropped(path);
             for (const char key : job_.keys) {
                 const int code = key >= '1' && key <= '4' ? GLFW_KEY_1 + (key - '1')
                                  : key >= 'a' && key <= 'z' ? GLFW_KEY_A + (key - 'a')
                                                             : GLFW_KEY_UNKNOWN;
                 if (code != GLFW_KEY_UNKNOWN) on_key(code, 0);
             }
+            for (const ViewJob::Drag& d : job_.drags) drag(d);
+            scripted_ = false;
         }
         ++frame;
         if (job_.frames > 0 && frame >= job_.frames) {
             glFinish();
+            scripted_ = true;
             if (!job_.screenshot.empty()) screenshot(job_.screenshot);
-            if (message_is_error_) return 1;
+            scripted_ = false;
             break;
         }
     }
@@ -634,7 +815,8 @@ int Viewer::run() {
                      t.size(), settings_.film.width, settings_.film.height, mean, t[t.size() / 2], 1000.0 / mean,
                      printable(renderer_->renderer_name()).c_str());
     }
-    return 0;
+    // A step of the script that failed fails the run, whatever the steps after it did.
+    return script_errors_ > 0 ? 1 : 0;
 }
 
 } // namespace

@@ -30,12 +30,20 @@ struct ViewJob {
     float spin = 0.0f;          ///< degrees the camera turns about the target each frame
     std::vector<std::string> drops; ///< files handled as if dropped on the window after the first frame
     std::string keys;           ///< keys pressed after the first frame (and the drops): 1-4 f r s h
+    /// A left-button drag in window coordinates: pressed at (x0, y0), moved to (x1, y1) and
+    /// released, all within one frame, through the handlers the window's events reach.
+    struct Drag {
+        double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+    };
+    std::vector<Drag> drags;    ///< after the keys, in the same frame (programs and tests; no flag yet)
     bool timings = false;       ///< with frames: a JSON line of frame times on stderr
     bool quiet = false;
 };
 
-/// Opens the window and runs until it is closed (or, with frames, until they are done). Throws
-/// glance::Error with one line where no window or OpenGL 3.3 core context can be made.
+/// Opens the window and runs until it is closed (or, with frames, until they are done). Returns
+/// 1 if a step of the script (drops, keys, drags, the frames' screenshot) failed, or, with
+/// frames, if anything reported an error; 0 otherwise. Throws glance::Error with one line where
+/// no window or OpenGL 3.3 core context can be made.
 int run(ViewJob job);
 
 } // namespace glance::view
