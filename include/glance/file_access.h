@@ -117,6 +117,10 @@ class GLANCE_API ReferencedFiles {
     std::string resolve(std::string_view uri, std::string_view what) const;
 
     const std::string& referrer() const { return referrer_; }
+    /// The canonical path of every file read so far by this policy or a copy of it
+    /// (with_referrer), in the order read: the files a model named, which its outputs must not
+    /// replace (check_not_an_input).
+    const std::vector<std::string>& files_read() const { return *read_; }
     /// The same policy (file system, folder, limits) with messages naming another referrer: for
     /// a file this one names whose own references resolve against the same folder (an OBJ's
     /// .mtl and its textures), or for a line ("m.obj:12").
@@ -130,7 +134,13 @@ class GLANCE_API ReferencedFiles {
     const FileSystem* fs_;
     std::string folder_, referrer_;
     ReadLimits limits_;
+    std::shared_ptr<std::vector<std::string>> read_; ///< shared by the copies: one model's log
 };
+
+/// The refusal of a reference that does not resolve to a file inside the model's folder: the
+/// same words for a missing file and for a link that leads outside.
+inline constexpr std::string_view kNotInFolder =
+    "not found in the model's folder (missing, or a link that leads nowhere or outside the folder)";
 
 /// The syntactic half of the rule: a relative path of plain components (no "", ".." or
 /// absolute start, no scheme, no NUL, backslash or control characters). Returns the path with

@@ -59,6 +59,9 @@ GLANCE_API Image load_image(const std::string& path, const ImageLimits& limits =
 
 /// The same from bytes already in memory; name is used in error messages.
 GLANCE_API Image decode_image(const std::vector<unsigned char>& bytes, const std::string& name, const ImageLimits& limits = {});
+/// True when the bytes start as one of the images decode_image reads (by content, not by name):
+/// how standard input is told from a model.
+GLANCE_API bool is_image_data(const std::vector<unsigned char>& bytes);
 
 enum class ToneMap { None, Reinhard, Aces };
 
@@ -116,7 +119,8 @@ GLANCE_API void write_text_atomic(const std::string& path, std::string_view text
 GLANCE_API void check_writable(const std::string& path);
 
 /// Throws glance::Error if output exists and is the same file (device and inode, through any
-/// symlink or hard link) as one of inputs; "-" is standard input, and the built-in names
+/// symlink or hard link) as one of inputs; "-" is standard input among the inputs and standard
+/// output as the output (refused when it is a regular file that is an input), and the built-in names
 /// "default", "sphere", "torus" and "teapot" are not files.
 GLANCE_API void check_not_an_input(const std::string& output, const std::vector<std::string>& inputs);
 

@@ -113,6 +113,10 @@ struct GLANCE_API Scene {
     std::vector<SurfaceTexture> textures;
     std::vector<SceneCamera> cameras;
     LoadReport report;
+    /// Every file read to make the scene: the model as named ("-" for standard input; none for a
+    /// built-in), then the canonical path of each file it named (.mtl, textures, glTF buffers and
+    /// images). An output must not replace any of them (check_not_an_input).
+    std::vector<std::string> files;
     Bounds bounds() const;
     std::size_t triangle_count() const;
 };
@@ -124,6 +128,10 @@ struct GLANCE_API Scene {
 /// textures: the image limits of the textures it names (the CLI passes --max-side/--max-pixels,
 /// as for the map); all of one model's textures together hold at most textures.max_pixels.
 GLANCE_API Scene load_scene(const std::string& spec, const ReadLimits& limits = {}, const ImageLimits& textures = {});
+/// A model from memory told by its content, as load_scene("-") tells standard input: a GLB's
+/// magic "glTF", a glTF's JSON object (embedded buffers only), else OBJ text (no mtllib). Throws
+/// glance::Error naming it for empty bytes, an image, or text with no OBJ faces.
+GLANCE_API Scene parse_model(const std::vector<unsigned char>& bytes, const std::string& name);
 /// Throws glance::Error if rendering the scene would need more than 75% of available_bytes
 /// (default: the machine's physical memory); its texels, uvs and colours count too.
 GLANCE_API void check_memory_for(const Scene& scene, const std::string& name, double available_bytes = 0.0);

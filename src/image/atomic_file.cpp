@@ -359,13 +359,20 @@ void glance::install_interrupt_cleanup() { detail::install_signal_handlers(); }
 
 void glance::check_not_an_input(const std::string& output, const std::vector<std::string>& inputs) {
     struct stat out {};
-    if (output.empty() || stat(output.c_str(), &out) != 0) return; // nothing there yet: no input can be it
+    if (output == "-") {
+        // Standard output appended or redirected onto an input file (`-o - >> map.png`), as cat
+        // refuses "input file is output file"; a pipe or a terminal is never an input file.
+        if (fstat(STDOUT_FILENO, &out) != 0 || !S_ISREG(out.st_mode)) return;
+    } else if (output.empty() || stat(output.c_str(), &out) != 0) {
+        return; // nothing there yet: no input can be it
+    }
+    const std::string shown = output == "-" ? std::string("-o - (standard output)") : printable(output);
     for (const std::string& in : inputs) {
         if (in.empty() || in == "default" || in == "sphere" || in == "torus" || in == "teapot") continue; // built in
         struct stat st {};
         const bool known = in == "-" ? fstat(STDIN_FILENO, &st) == 0 : stat(in.c_str(), &st) == 0;
         if (known && st.st_dev == out.st_dev && st.st_ino == out.st_ino)
-            throw Error(output + ": is the same file as the input " + (in == "-" ? std::string("(standard input)") : in) +
+            throw Error(shown + ": is the same file as the input " + (in == "-" ? std::string("(standard input)") : printable(in)) +
                         "; the output must not replace an input");
     }
 }

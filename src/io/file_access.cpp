@@ -270,6 +270,10 @@ std::vector<unsigned char> MemoryFileSystem::read_exactly(const std::string& rea
 
 // ---- the policy -----------------------------------------------------------------------------
 
+namespace {
+constexpr std::size_t kMaxNameBytes = 255; // NAME_MAX of Linux's file systems: a longer name cannot exist
+} // namespace
+
 std::string check_relative_reference(std::string_view uri, std::string_view referrer, std::string_view what) {
     const auto refuse = [&](std::string_view rule) {
         // printable() here already: a NUL would end the message, which is a C string.
@@ -291,6 +295,7 @@ std::string check_relative_reference(std::string_view uri, std::string_view refe
         const std::string_view part = uri.substr(pos, end - pos);
         if (part == "..") throw refuse("'..' leaves the model's folder");
         if (part.empty() && end != uri.size()) throw refuse("an empty path component");
+        if (part.size() > kMaxNameBytes) throw refuse("a path component longer than 255 bytes, which no file here can have");
         if (!part.empty() && part != ".") {
             if (!out.empty()) out += '/';
             out += part;
@@ -302,7 +307,8 @@ std::string check_relative_reference(std::string_view uri, std::string_view refe
 }
 
 ReferencedFiles::ReferencedFiles(const FileSystem* fs, std::string folder, std::string referrer, ReadLimits limits)
-    : fs_(fs), folder_(std::move(folder)), referrer_(std::move(referrer)), limits_(limits) {}
+    : fs_(fs), folder_(std::move(folder)), referrer_(std::move(referrer)), limits_(limits),
+      read_(std::make_shared<std::vector<std::string>>()) {}
 
 std::string ReferencedFiles::resolve(std::string_view uri, std::string_view what) const {
     const std::string rel = check_relative_reference(uri, referrer_, what);
@@ -310,11 +316,12 @@ std::string ReferencedFiles::resolve(std::string_view uri, std::string_view what
     if (!fs_) throw Error(name + " refused: this file may only embed its data (no file access here)");
     const std::optional<std::string> root = fs_->real_path(folder_.empty() ? "." : folder_);
     if (!root) throw Error(name + ": the model's folder cannot be resolved");
+    // One message for a missing file and for a link that leads outside the folder: two would tell
+    // whoever reads the message which paths outside the folder exist.
     const std::optional<std::string> real = fs_->real_path(*root + "/" + rel);
-    if (!real) throw Error(name + ": cannot open (missing, or a link that leads nowhere)");
     const std::string inside = *root == "/" ? "/" : *root + "/";
-    if (real->compare(0, inside.size(), inside) != 0 || real->size() == inside.size())
-        throw Error(name + " refused: it resolves outside the model's folder");
+    if (!real || real->compare(0, inside.size(), inside) != 0 || real->size() == inside.size())
+        throw Error(name + ": " + std::string(kNotInFolder));
     const FileKind kind = fs_->kind(*real);
     if (kind != FileKind::Regular)
         throw Error(name + " refused: it is " + std::string(describe(kind)) + ", not a regular file");
@@ -332,7 +339,9 @@ std::vector<unsigned char> ReferencedFiles::read(std::string_view uri, std::opti
     if (size > limits_.max_file_bytes)
         throw Error(name + ": is " + std::to_string(size) + " bytes, more than the input limit of " +
                     mib(limits_.max_file_bytes) + ", refused");
-    return fs_->read_exactly(real, size, name);
+    std::vector<unsigned char> bytes = fs_->read_exactly(real, size, name);
+    read_->push_back(real);
+    return bytes;
 }
 
 } // namespace glance

@@ -605,7 +605,10 @@ class Reader {
         m.metallic = unit(pbr.metallicFactor, "metallicFactor");
         m.roughness = unit(pbr.roughnessFactor, "roughnessFactor");
         m.ior = 1.5f; // glTF 2.0 §3.9.2's dielectric (F0 = 0.04)
-        if (const auto ext = g.extensions.find("KHR_materials_ior"); ext != g.extensions.end() && ext->second.Has("ior")) {
+        const auto ior_ext = g.extensions.find("KHR_materials_ior");
+        if (ior_ext != g.extensions.end() && !ior_ext->second.IsObject()) // an extension is a JSON object (glTF 2.0 §3.12)
+            throw fail(where + ": KHR_materials_ior is not an object");
+        if (const auto ext = ior_ext; ext != g.extensions.end() && ext->second.Has("ior")) {
             const tinygltf::Value& v = ext->second.Get("ior");
             // The extension's schema: 0 (its F0 = 1 case), or at least 1
             const double ior = v.IsNumber() ? v.GetNumberAsDouble() : -1.0;
@@ -734,7 +737,9 @@ Scene load_gltf(const std::string& path, const ReadLimits& limits, const ImageLi
     const ReferencedFiles refs(&posix_file_system(), p.parent_path().string(), path, limits);
     GltfLimits gltf;
     gltf.textures = textures;
-    return parse_gltf(bytes, path, lower_extension(path) == ".glb", &refs, gltf);
+    Scene scene = parse_gltf(bytes, path, lower_extension(path) == ".glb", &refs, gltf);
+    scene.files.insert(scene.files.begin(), path);
+    return scene;
 }
 
 Scene parse_gltf(const std::vector<unsigned char>& bytes, const std::string& path, bool binary, const ReferencedFiles* files,
@@ -781,6 +786,7 @@ Scene parse_gltf(const std::vector<unsigned char>& bytes, const std::string& pat
         for (int m = 0; m < int(model.meshes.size()); ++m) reader.add_mesh(m, glm::mat4(1.0f), scene);
     }
     reader.add_textures(scene, embedded, files, limits.textures);
+    if (files) scene.files = files->files_read();
     return scene;
 }
 

@@ -987,6 +987,7 @@ Scene scene_of(const Parser& obj, const ReferencedFiles* files, const std::strin
     Scene scene;
     const std::vector<int> materials = add_materials(obj, files, name, textures, scene);
     build_meshes(obj, materials, scene);
+    if (files) scene.files = files->files_read();
     return scene;
 }
 } // namespace
@@ -999,7 +1000,9 @@ Scene load_obj(const std::string& path, const ReadLimits& limits, const ImageLim
         const std::string_view text(reinterpret_cast<const char*>(bytes.data()), bytes.size());
         obj.emplace(parse_text(text, path, &files, default_chunk_bytes(text.size())));
     } // the text is freed before the meshes are built: the peak holds one of them, not both
-    return scene_of(*obj, &files, path, textures);
+    Scene scene = scene_of(*obj, &files, path, textures);
+    scene.files.insert(scene.files.begin(), path);
+    return scene;
 }
 
 Scene parse_obj(std::string_view text, const std::string& path, const ReferencedFiles* files, const ImageLimits& textures) {

@@ -84,13 +84,13 @@ TEST(ReferencedFiles, ReadsInsideTheFolderAndRefusesEverythingElse) {
     const auto l = refs.read("inside-link.bin", 8, "buffer 0"); // a link that stays inside is followed
     EXPECT_EQ(std::string(l.begin(), l.end()), "12345678");
 
-    EXPECT_NE(refusal(refs, "escape.bin").find("resolves outside the model's folder"), std::string::npos);
-    EXPECT_NE(refusal(refs, "up/outside.bin").find("resolves outside the model's folder"), std::string::npos);
-    EXPECT_NE(refusal(refs, "zero.bin").find("resolves outside"), std::string::npos);
+    EXPECT_NE(refusal(refs, "escape.bin").find("not found in the model's folder"), std::string::npos);
+    EXPECT_NE(refusal(refs, "up/outside.bin").find("not found in the model's folder"), std::string::npos);
+    EXPECT_NE(refusal(refs, "zero.bin").find("not found in the model's folder"), std::string::npos);
     EXPECT_NE(refusal(refs, "fifo.bin").find("a FIFO, not a regular file"), std::string::npos);
     EXPECT_NE(refusal(refs, "folder.bin").find("a directory, not a regular file"), std::string::npos);
-    EXPECT_NE(refusal(refs, "dangling.bin").find("cannot open"), std::string::npos);
-    EXPECT_NE(refusal(refs, "missing.bin").find("cannot open"), std::string::npos);
+    EXPECT_NE(refusal(refs, "dangling.bin").find("not found in the model's folder"), std::string::npos);
+    EXPECT_NE(refusal(refs, "missing.bin").find("not found in the model's folder"), std::string::npos);
     EXPECT_NE(refusal(refs, "a.bin", 42).find("is 8 bytes, but the model declares 42"), std::string::npos);
     // No refusal ever quotes the bytes or the size of a file outside the folder.
     for (const std::string uri : {"escape.bin", "up/outside.bin", "../outside.bin"}) {
@@ -98,6 +98,64 @@ TEST(ReferencedFiles, ReadsInsideTheFolderAndRefusesEverythingElse) {
         EXPECT_EQ(e.find("SECRET"), std::string::npos) << e;
         EXPECT_EQ(e.find("12"), std::string::npos) << e;
     }
+}
+
+// Issue 22: a link to an existing file outside the folder and a link to a missing file got
+// different messages, telling whoever reads stderr which outside paths exist. One message now,
+// byte for byte the same but for the reference's own name, whatever lies outside.
+TEST(ReferencedFiles, ALinkOutsideAndAMissingFileGetTheSameMessage) {
+    test::ScratchDir dir;
+    const std::string model = dir / "model";
+    std::filesystem::create_directories(model);
+    test::write_bytes(dir / "exists.bin", "x");
+    std::filesystem::create_directories(dir / "exists-folder");
+    const std::vector<std::string> targets = {dir / "exists.bin", dir / "exists-folder", dir / "missing.bin", "/etc/passwd",
+                                              "/dev/null", "/no/such/path", "nowhere"};
+    std::vector<std::string> names;
+    for (std::size_t i = 0; i < targets.size(); ++i) {
+        names.push_back(std::string(1, 'l').append(std::to_string(i)));
+        symlink(targets[i].c_str(), (model + "/" + names.back()).c_str());
+    }
+    const ReferencedFiles refs(&glance::posix_file_system(), model, "m.gltf");
+    // The message with the reference's own name taken out.
+    const auto words = [&](const std::string& name) {
+        std::string e = refusal(refs, name);
+        const std::string quoted = "'" + name + "'";
+        const std::size_t at = e.find(quoted);
+        if (at != std::string::npos) e.erase(at, quoted.size());
+        return e;
+    };
+    const std::string first = words("l0");
+    EXPECT_NE(first.find("not found in the model's folder"), std::string::npos) << first;
+    for (std::size_t i = 0; i < targets.size(); ++i) EXPECT_EQ(words(names[i]), first) << targets[i];
+    EXPECT_EQ(words("l9"), first); // no such entry at all: the same words
+}
+
+// Issue 22: a 300-character mtllib name was reported as "missing"; no file can have such a name.
+TEST(ReferencedFiles, ANameLongerThanAFileSystemAllowsIsSaidSo) {
+    test::ScratchDir dir;
+    const ReferencedFiles refs(&glance::posix_file_system(), dir.path.string(), "m.obj");
+    const std::string e = refusal(refs, std::string(300, 'a') + ".mtl");
+    EXPECT_NE(e.find("longer than 255 bytes"), std::string::npos) << e;
+    EXPECT_LT(e.size(), 400u) << e; // the name is cut in the message
+    EXPECT_NE(refusal(refs, "sub/" + std::string(256, 'b')).find("longer than 255 bytes"), std::string::npos);
+    EXPECT_NE(refusal(refs, std::string(255, 'c')).find("not found"), std::string::npos); // 255 is a valid name
+}
+
+// Every file the policy read is in its log, shared by its copies (with_referrer), so that an
+// output can be checked against them (Scene::files).
+TEST(ReferencedFiles, TheFilesReadAreLogged) {
+    test::ScratchDir dir;
+    test::write_bytes(dir / "a.bin", "1");
+    test::write_bytes(dir / "b.bin", "2");
+    const ReferencedFiles refs(&glance::posix_file_system(), dir.path.string(), "m.gltf");
+    const ReferencedFiles other = refs.with_referrer("m.mtl");
+    (void)refs.read("a.bin", std::nullopt, "buffer 0");
+    (void)other.read("b.bin", std::nullopt, "texture");
+    (void)refusal(refs, "missing.bin");
+    ASSERT_EQ(refs.files_read().size(), 2u);
+    EXPECT_EQ(refs.files_read()[0], std::filesystem::canonical(dir / "a.bin").string());
+    EXPECT_EQ(refs.files_read()[1], std::filesystem::canonical(dir / "b.bin").string());
 }
 
 TEST(ReferencedFiles, SizeIsCheckedAgainstTheLimitBeforeReading) {

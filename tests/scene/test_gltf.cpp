@@ -103,13 +103,13 @@ TEST(GltfFiles, EscapesAreRefusedAndNeverRead) {
         {"%2e%2e/etc/shadow", "'..' leaves the model's folder"},
         {"/etc/shadow", "an absolute path"},
         {"file:///etc/shadow", "a URI scheme"},
-        {"escape.bin", "resolves outside the model's folder"},
-        {"up/etc/shadow", "resolves outside the model's folder"},
+        {"escape.bin", "not found in the model's folder"},
+        {"up/etc/shadow", "not found in the model's folder"},
         {"fifo.bin", "a FIFO, not a regular file"},
         {"zero.bin", "a character device, not a regular file"},
         {"folder.bin", "a directory, not a regular file"},
-        {"loop.bin", "cannot open"},
-        {"missing.bin", "cannot open"},
+        {"loop.bin", "not found in the model's folder"},
+        {"missing.bin", "not found in the model's folder"},
         {"tri.bin%00.png", "NUL"},
     };
     for (const bool binary : {false, true}) {
@@ -158,7 +158,7 @@ TEST(GltfFiles, OnDiskTrapsAreRefusedQuickly) {
     const auto t0 = std::chrono::steady_clock::now();
     for (const auto& [uri, rule] : std::vector<std::pair<std::string, std::string>>{
              {"fifo.bin", "a FIFO"}, {"folder.bin", "a directory"}, {"big.bin", "is 5000000000 bytes, but the model declares 42"},
-             {"link.bin", "resolves outside"}, {"../tri.bin", "'..'"}}) {
+             {"link.bin", "not found in the model's folder"}, {"../tri.bin", "'..'"}}) {
         test::write_bytes(dir / "m.gltf", triangle_gltf(uri, 42).dump());
         const std::string e = test::error_of([&] { glance::load_scene(dir / "m.gltf"); });
         EXPECT_NE(e.find(rule), std::string::npos) << uri << ": " << e;

@@ -225,8 +225,8 @@ TEST(GltfTextures, ImagesFromABufferViewAndFromFilesThroughThePolicy) {
     EXPECT_EQ(fs.reads("/m/sub/t.png"), 2u) << "two images, one file: each image decoded once";
     const std::pair<std::string, std::string> cases[] = {
         {"../secret.png", "'..' leaves the model's folder"}, {"/secret.png", "an absolute path"},
-        {"out.png", "resolves outside the model's folder"},   {"fifo.png", "a FIFO, not a regular file"},
-        {"missing.png", "cannot open"},                      {"text.png", "not a PNG or JPEG image"},
+        {"out.png", "not found in the model's folder"},   {"fifo.png", "a FIFO, not a regular file"},
+        {"missing.png", "not found in the model's folder"},                      {"text.png", "not a PNG or JPEG image"},
         {"http://x/t.png", "a URI scheme"},
     };
     for (const auto& [uri, rule] : cases) {

@@ -199,8 +199,8 @@ TEST(ObjFiles, MtllibAndMapKdThatLeaveTheFolderAreRefusedWithThePolicysMessage) 
         {"../" + outside.path.filename().string() + "/x.mtl", "'..' leaves the model's folder"},
         {outside / "x.mtl", "an absolute path"},
         {"fifo", "a FIFO, not a regular file"},
-        {"link.mtl", "resolves outside the model's folder"},
-        {"missing.mtl", "cannot open"},
+        {"link.mtl", "not found in the model's folder"},
+        {"missing.mtl", "not found in the model's folder"},
     };
     for (const auto& [ref, rule] : mtllib_cases) {
         ObjFolder f(kTriangles + "mtllib " + ref + "\nusemtl m\nf 1 2 3\n");
@@ -214,7 +214,7 @@ TEST(ObjFiles, MtllibAndMapKdThatLeaveTheFolderAreRefusedWithThePolicysMessage) 
         {"../" + outside.path.filename().string() + "/t.png", "'..' leaves the model's folder"},
         {outside / "t.png", "an absolute path"},
         {"fifo", "a FIFO, not a regular file"},
-        {"link.png", "resolves outside the model's folder"},
+        {"link.png", "not found in the model's folder"},
         {"a.mtl", "not a PNG or JPEG image"},
     };
     for (const auto& [ref, rule] : map_cases) {
