@@ -93,6 +93,19 @@ std::vector<unsigned char> encode_png_rows(std::vector<unsigned char> rows, int 
 /// An image to PNG as write_image writes it (exposure, tone map, sRGB); display_values: the
 /// values are already sRGB-encoded in [0, 1] (a canvas), decoded on the way rather than in a copy.
 std::vector<unsigned char> encode_png(const Image& image, const WriteOptions& options, bool display_values = false);
+/// A PNG's or JPEG's size and channels (3, or 4 with alpha) from its header alone, after the
+/// image limits and the file's evidence for its size (decode_png's rules) are checked: what
+/// a caller needs to budget the pixels before any pixel buffer exists.
+struct LdrHeader {
+    int width = 0, height = 0, channels = 0;
+};
+LdrHeader ldr_header(const std::string& path, const std::vector<unsigned char>& bytes, const ImageLimits& limits);
+/// The 8-bit sRGB pixels of a PNG or JPEG as stored (RGB or RGBA, rows top first).
+struct Ldr8 {
+    int width = 0, height = 0, channels = 0;
+    std::vector<unsigned char> pixels;
+};
+Ldr8 decode_ldr8(const std::string& path, const std::vector<unsigned char>& bytes, const ImageLimits& limits);
 Image decode_png(const std::string& path, const std::vector<unsigned char>& bytes, const ImageLimits& limits);
 Image decode_jpeg(const std::string& path, const std::vector<unsigned char>& bytes, const ImageLimits& limits);
 Image decode_exr(const std::string& path, const std::vector<unsigned char>& bytes, const ImageLimits& limits);

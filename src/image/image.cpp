@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <new>
 #include <cstring>
 #include <filesystem>
 
@@ -78,13 +79,24 @@ Image load_image(const std::string& path, const ImageLimits& limits, const ReadL
     return decode_image(read_user_file(path, read), path, limits);
 }
 
+bool is_image_data(const std::vector<unsigned char>& bytes) {
+    return starts_with(bytes, "#?") || starts_with(bytes, "\x76\x2f\x31\x01") || starts_with(bytes, "PF") ||
+           starts_with(bytes, "Pf") || starts_with(bytes, "\x89PNG") || starts_with(bytes, "\xff\xd8");
+}
+
 Image decode_image(const std::vector<unsigned char>& bytes, const std::string& path, const ImageLimits& limits) {
     if (bytes.empty()) throw Error(path + ": empty file");
-    if (starts_with(bytes, "#?")) return detail::decode_radiance_hdr(path, bytes, limits);
-    if (starts_with(bytes, "\x76\x2f\x31\x01")) return detail::decode_exr(path, bytes, limits);
-    if (starts_with(bytes, "PF") || starts_with(bytes, "Pf")) return detail::decode_pfm(path, bytes, limits);
-    if (starts_with(bytes, "\x89PNG")) return detail::decode_png(path, bytes, limits);
-    if (starts_with(bytes, "\xff\xd8")) return detail::decode_jpeg(path, bytes, limits);
+    try {
+        if (starts_with(bytes, "#?")) return detail::decode_radiance_hdr(path, bytes, limits);
+        if (starts_with(bytes, "\x76\x2f\x31\x01")) return detail::decode_exr(path, bytes, limits);
+        if (starts_with(bytes, "PF") || starts_with(bytes, "Pf")) return detail::decode_pfm(path, bytes, limits);
+        if (starts_with(bytes, "\x89PNG")) return detail::decode_png(path, bytes, limits);
+        if (starts_with(bytes, "\xff\xd8")) return detail::decode_jpeg(path, bytes, limits);
+    } catch (const std::bad_alloc&) {
+        // Within the limits, yet more than this process may have (a ulimit, a container): the
+        // file is named, as for any other refusal.
+        throw Error(path + ": not enough memory to decode this image");
+    }
     throw Error(path + ": unknown image format (expected Radiance .hdr, OpenEXR, PFM, PNG or JPEG)");
 }
 

@@ -33,50 +33,93 @@ Image to_linear(const unsigned char* data, int w, int h, int channels) {
 }
 } // namespace
 
-Image decode_png(const std::string& path, const std::vector<unsigned char>& bytes, const ImageLimits& limits) {
+namespace {
+// The PNG's header, read by libpng (nothing decoded yet), with the file's evidence checked:
+// deflate expands at most 1032:1 (zlib's technical details), so fewer bytes than one per 1032
+// of the smallest decoded size (1 bit a pixel, a filter byte a row) cannot hold the image.
+struct PngReader {
     png_image png;
-    std::memset(&png, 0, sizeof png);
-    png.version = PNG_IMAGE_VERSION;
-    if (!png_image_begin_read_from_memory(&png, bytes.data(), bytes.size()))
-        throw Error(path + ": corrupt PNG (" + png.message + ")");
-    const std::unique_ptr<png_image, void (*)(png_image*)> guard(&png, png_image_free);
-    check_image_size(path, png.width, png.height, limits);
-    // Allocation follows evidence: deflate expands at most 1032:1 (zlib's technical details), so
-    // fewer bytes than one per 1032 of the smallest decoded size (1 bit a pixel, a filter byte
-    // a row) cannot hold the image.
-    const std::uint64_t least = (std::uint64_t(png.width) / 8 + 1) * png.height / 1032;
-    if (bytes.size() < least)
-        throw Error(path + ": truncated PNG: " + std::to_string(png.width) + "x" + std::to_string(png.height) +
-                    " pixels need at least " + std::to_string(least) + " bytes, the file has " + std::to_string(bytes.size()));
-    const bool alpha = (png.format & PNG_FORMAT_FLAG_ALPHA) != 0;
-    png.format = alpha ? PNG_FORMAT_RGBA : PNG_FORMAT_RGB; // 8-bit sRGB
-    std::vector<unsigned char> pixels(PNG_IMAGE_SIZE(png));
-    if (!png_image_finish_read(&png, nullptr, pixels.data(), 0, nullptr))
-        throw Error(path + ": corrupt PNG (" + png.message + ")");
-    return to_linear(pixels.data(), int(png.width), int(png.height), alpha ? 4 : 3);
+    explicit PngReader(const std::string& path, const std::vector<unsigned char>& bytes, const ImageLimits& limits) {
+        std::memset(&png, 0, sizeof png);
+        png.version = PNG_IMAGE_VERSION;
+        if (!png_image_begin_read_from_memory(&png, bytes.data(), bytes.size()))
+            throw Error(path + ": corrupt PNG (" + png.message + ")");
+        check_image_size(path, png.width, png.height, limits);
+        const std::uint64_t least = (std::uint64_t(png.width) / 8 + 1) * png.height / 1032;
+        if (bytes.size() < least)
+            throw Error(path + ": truncated PNG: " + std::to_string(png.width) + "x" + std::to_string(png.height) +
+                        " pixels need at least " + std::to_string(least) + " bytes, the file has " + std::to_string(bytes.size()));
+    }
+    ~PngReader() { png_image_free(&png); }
+    PngReader(const PngReader&) = delete;
+    PngReader& operator=(const PngReader&) = delete;
+    bool alpha() const { return (png.format & PNG_FORMAT_FLAG_ALPHA) != 0; }
+};
+
+// The JPEG's header, by TurboJPEG, with the file's evidence checked: Huffman coding spends at
+// least one bit on the DC term of each 8x8 luminance block, so a file smaller than one byte per 8
+// blocks cannot hold the image (arithmetic-coded JPEGs can be smaller, and such extreme ones are
+// refused with this rule).
+struct JpegReader {
+    std::unique_ptr<void, int (*)(tjhandle)> tj{tjInitDecompress(), tjDestroy};
+    int w = 0, h = 0;
+    unsigned long size = 0;
+    std::string why() const { return std::string(tjGetErrorStr2(tj.get())); }
+    JpegReader(const std::string& path, const std::vector<unsigned char>& bytes, const ImageLimits& limits) {
+        if (!tj) throw Error(path + ": cannot start the JPEG decoder");
+        if (bytes.size() > 0xffffffffu) throw Error(path + ": file too large");
+        size = static_cast<unsigned long>(bytes.size());
+        int subsamp = 0, colorspace = 0;
+        if (tjDecompressHeader3(tj.get(), bytes.data(), size, &w, &h, &subsamp, &colorspace) != 0)
+            throw Error(path + ": corrupt JPEG (" + why() + ")");
+        check_image_size(path, w, h, limits);
+        const std::uint64_t blocks = std::uint64_t((w + 7) / 8) * std::uint64_t((h + 7) / 8);
+        if (bytes.size() < blocks / 8)
+            throw Error(path + ": truncated JPEG: " + std::to_string(w) + "x" + std::to_string(h) + " pixels need at least " +
+                        std::to_string(blocks / 8) + " bytes, the file has " + std::to_string(bytes.size()));
+    }
+};
+} // namespace
+
+LdrHeader ldr_header(const std::string& path, const std::vector<unsigned char>& bytes, const ImageLimits& limits) {
+    if (bytes.size() >= 8 && std::memcmp(bytes.data(), "\x89PNG\r\n\x1a\n", 8) == 0) {
+        const PngReader r(path, bytes, limits);
+        return {int(r.png.width), int(r.png.height), r.alpha() ? 4 : 3};
+    }
+    if (bytes.size() >= 3 && std::memcmp(bytes.data(), "\xff\xd8\xff", 3) == 0) {
+        const JpegReader r(path, bytes, limits);
+        return {r.w, r.h, 3};
+    }
+    throw Error(path + ": not a PNG or JPEG image");
+}
+
+Ldr8 decode_ldr8(const std::string& path, const std::vector<unsigned char>& bytes, const ImageLimits& limits) {
+    Ldr8 out;
+    if (bytes.size() >= 8 && std::memcmp(bytes.data(), "\x89PNG\r\n\x1a\n", 8) == 0) {
+        PngReader r(path, bytes, limits);
+        out.width = int(r.png.width), out.height = int(r.png.height), out.channels = r.alpha() ? 4 : 3;
+        r.png.format = r.alpha() ? PNG_FORMAT_RGBA : PNG_FORMAT_RGB; // 8-bit sRGB
+        out.pixels.resize(PNG_IMAGE_SIZE(r.png));
+        if (!png_image_finish_read(&r.png, nullptr, out.pixels.data(), 0, nullptr))
+            throw Error(path + ": corrupt PNG (" + r.png.message + ")");
+        return out;
+    }
+    const JpegReader r(path, bytes, limits);
+    out.width = r.w, out.height = r.h, out.channels = 3;
+    out.pixels.resize(std::size_t(r.w) * std::size_t(r.h) * 3);
+    if (tjDecompress2(r.tj.get(), bytes.data(), r.size, out.pixels.data(), r.w, 0, r.h, TJPF_RGB, TJFLAG_STOPONWARNING) != 0)
+        throw Error(path + ": corrupt or truncated JPEG (" + r.why() + ")");
+    return out;
+}
+
+Image decode_png(const std::string& path, const std::vector<unsigned char>& bytes, const ImageLimits& limits) {
+    const Ldr8 p = decode_ldr8(path, bytes, limits);
+    return to_linear(p.pixels.data(), p.width, p.height, p.channels);
 }
 
 Image decode_jpeg(const std::string& path, const std::vector<unsigned char>& bytes, const ImageLimits& limits) {
-    const std::unique_ptr<void, int (*)(tjhandle)> tj(tjInitDecompress(), tjDestroy);
-    if (!tj) throw Error(path + ": cannot start the JPEG decoder");
-    const auto why = [&] { return std::string(tjGetErrorStr2(tj.get())); };
-    int w = 0, h = 0, subsamp = 0, colorspace = 0;
-    if (bytes.size() > 0xffffffffu) throw Error(path + ": file too large");
-    const auto size = static_cast<unsigned long>(bytes.size());
-    if (tjDecompressHeader3(tj.get(), bytes.data(), size, &w, &h, &subsamp, &colorspace) != 0)
-        throw Error(path + ": corrupt JPEG (" + why() + ")");
-    check_image_size(path, w, h, limits);
-    // Allocation follows evidence: Huffman coding spends at least one bit on the DC term of each
-    // 8x8 luminance block, so a file smaller than one byte per 8 blocks cannot hold the image
-    // (arithmetic-coded JPEGs can be smaller, and such extreme ones are refused with this rule).
-    const std::uint64_t blocks = std::uint64_t((w + 7) / 8) * std::uint64_t((h + 7) / 8);
-    if (bytes.size() < blocks / 8)
-        throw Error(path + ": truncated JPEG: " + std::to_string(w) + "x" + std::to_string(h) + " pixels need at least " +
-                    std::to_string(blocks / 8) + " bytes, the file has " + std::to_string(bytes.size()));
-    std::vector<unsigned char> pixels(std::size_t(w) * h * 3);
-    if (tjDecompress2(tj.get(), bytes.data(), size, pixels.data(), w, 0, h, TJPF_RGB, TJFLAG_STOPONWARNING) != 0)
-        throw Error(path + ": corrupt or truncated JPEG (" + why() + ")");
-    return to_linear(pixels.data(), w, h, 3);
+    const Ldr8 p = decode_ldr8(path, bytes, limits);
+    return to_linear(p.pixels.data(), p.width, p.height, p.channels);
 }
 
 } // namespace glance::detail

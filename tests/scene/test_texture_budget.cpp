@@ -13,6 +13,11 @@
 #include <fstream>
 #include <string>
 #include <unistd.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+
+#include <zlib.h>
+#include "support.h"
 
 TEST(TextureBudget, CopiesOfOneImageCountAgainstTheSameBudget) {
     const std::string png = test::png_of(2, 2, 3, std::vector<unsigned char>(12, 128));
@@ -52,4 +57,69 @@ TEST(TextureBudget, TheImageLimitsGivenToLoadSceneBoundTheTextures) {
         EXPECT_NE(std::string(e.what()).find("map_Kd"), std::string::npos) << e.what();
     }
     std::filesystem::remove_all(dir);
+}
+
+namespace {
+// A grey PNG of one bit a pixel whose rows are all zero: 16384 x 16384 declared in ~33 KB.
+std::string one_bit_png(int w, int h) {
+    const auto be32 = [](std::uint32_t v) { return std::string{char(v >> 24), char(v >> 16), char(v >> 8), char(v)}; };
+    const auto chunk = [&](const std::string& type, const std::string& data) {
+        const std::string td = type + data;
+        const auto crc = std::uint32_t(crc32(0, reinterpret_cast<const Bytef*>(td.data()), uInt(td.size())));
+        return be32(std::uint32_t(data.size())) + td + be32(crc);
+    };
+    const std::string raw(std::size_t(h) * (1 + (std::size_t(w) + 7) / 8), '\0');
+    uLongf size = compressBound(uLong(raw.size()));
+    std::string z(size, '\0');
+    compress2(reinterpret_cast<Bytef*>(z.data()), &size, reinterpret_cast<const Bytef*>(raw.data()), uLong(raw.size()), 9);
+    z.resize(size);
+    const std::string ihdr = be32(std::uint32_t(w)) + be32(std::uint32_t(h)) + std::string{1, 0, 0, 0, 0}; // 1 bit, grey
+    return std::string("\x89PNG\r\n\x1a\n", 8) + chunk("IHDR", ihdr) + chunk("IDAT", z) + chunk("IEND", "");
+}
+} // namespace
+
+// Issue 22: a texture's decode was paid before it was checked (a 32,697-byte 16384x16384 1-bit
+// PNG as map_Kd peaked at 7.4 GB and was charged against the budget only once decoded). Now the
+// header is read first: a texture past the budget is refused before any pixel is decoded, which
+// shows here as the budget's message for an image whose pixel data is corrupt.
+TEST(TextureBudget, TheBudgetIsChargedFromTheHeaderBeforeDecoding) {
+    std::string corrupt = test::png_of(20, 20, 3, std::vector<unsigned char>(1200, 7));
+    corrupt[corrupt.find("IDAT") + 10] ^= 0x55; // the header is intact, the deflate stream is not
+    const std::vector<unsigned char> bytes(corrupt.begin(), corrupt.end());
+    glance::ImageLimits limits;
+    limits.max_pixels = 700;
+    const std::string model = "m.obj";
+    {
+        glance::detail::TextureBudget budget(model, limits);
+        EXPECT_NE(test::error_of([&] { budget.decode(bytes, "m.mtl: map_Kd 'a.png'", "a.png"); }).find("corrupt PNG"),
+                  std::string::npos); // 400 texels fit: it is decoded, and found corrupt
+        // 800 texels with the first: refused before a pixel of the second is decoded.
+        const std::string e = test::error_of([&] { budget.decode(bytes, "m.mtl: map_Kd 'b.png'", "b.png"); });
+        EXPECT_NE(e.find("its textures hold more than 700 texels"), std::string::npos) << e;
+    }
+}
+
+// An allocation that fails while a texture decodes names the texture, instead of "out of memory"
+// naming no file: a child process with 1 GiB of address space decodes the 16384x16384 PNG.
+TEST(TextureBudget, ATextureTooLargeForThisProcessIsRefusedNamingIt) {
+#if defined(__SANITIZE_ADDRESS__)
+    GTEST_SKIP() << "AddressSanitizer's shadow memory needs more address space than the limit this test sets";
+#endif
+    const std::string png = one_bit_png(16384, 16384);
+    EXPECT_LT(png.size(), 100000u); // the file is small: only its header declares the size
+    const std::vector<unsigned char> bytes(png.begin(), png.end());
+    const pid_t pid = fork();
+    if (pid == 0) {
+        struct rlimit limit {};
+        limit.rlim_cur = limit.rlim_max = rlim_t(1) << 30;
+        setrlimit(RLIMIT_AS, &limit);
+        const std::string model = "m.obj";
+        glance::detail::TextureBudget budget(model, {});
+        const std::string e = test::error_of([&] { budget.decode(bytes, "m.mtl: map_Kd 'huge.png'", "huge.png"); });
+        _exit(e.find("m.mtl: map_Kd 'huge.png'") != std::string::npos && e.find("16384x16384") != std::string::npos ? 0 : 1);
+    }
+    int status = 0;
+    ASSERT_EQ(waitpid(pid, &status, 0), pid);
+    ASSERT_TRUE(WIFEXITED(status)) << "killed by signal " << WTERMSIG(status);
+    EXPECT_EQ(WEXITSTATUS(status), 0) << "the error did not name the texture and its size";
 }
