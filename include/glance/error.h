@@ -34,6 +34,12 @@ inline std::string first_line(std::string_view message) {
     return std::string(message.substr(0, message.find_first_of("\r\n")));
 }
 
+/// A value from the user or a file as a message quotes it: at most max_bytes of it, then "..."
+/// (a 5000-character option value is not echoed whole; the message stays one short line).
+inline std::string cut(std::string_view value, std::size_t max_bytes = 64) {
+    return value.size() <= max_bytes ? std::string(value) : std::string(value.substr(0, max_bytes)) + "...";
+}
+
 /// The text with everything that could act on a terminal made visible: C0 control characters
 /// and DEL as \n, \r, \t, \e or \xNN, bytes that are not UTF-8 as \xNN, and the UTF-8 C1
 /// controls (U+0080..U+009F) and bidirectional overrides (U+202A..U+202E, U+2066..U+2069) as

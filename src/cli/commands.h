@@ -88,10 +88,14 @@ std::string layer_names();
 /// The checks an output image passes before any file is read: its format from its name, no PFM
 /// for a transparent background, the writing policy (check_writable), and not one of the inputs.
 ImageFormat check_output_image(const std::string& path, const RenderArgs& args, const RenderJob& job);
+/// After loading: the output is none of the files the model named (.mtl, textures, glTF buffers
+/// and images), which are known only once it is read.
+void check_not_a_model_file(const std::string& output, const Scene& scene);
 /// The camera: the model file's (its first, or --camera NAME|INDEX; its aspect ratio sets the
 /// height unless --size was given) when no camera flag was given, otherwise the default framing
-/// the scene, then the user's placement (checked).
-void place_camera(ValidSettings& settings, const RenderJob& job, const Scene& scene);
+/// the scene, then the user's placement (checked). A default file camera that cannot see the model
+/// or make an image is skipped: the returned warning says why (empty when none).
+std::string place_camera(ValidSettings& settings, const RenderJob& job, const Scene& scene);
 void warn(bool quiet, const std::string& message);
 void report_loading(const RenderArgs& args, const Scene& scene, const Environment& env);
 

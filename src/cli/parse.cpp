@@ -3,6 +3,7 @@
 #include "glance/error.h"
 
 #include <cctype>
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <limits>
@@ -12,7 +13,7 @@ namespace glance::cli {
 
 namespace {
 std::string quoted(std::string_view option, std::string_view text) {
-    return std::string(option) + ": '" + std::string(text.substr(0, 64)) + "'";
+    return std::string(option) + ": '" + cut(text) + "'";
 }
 } // namespace
 
@@ -57,7 +58,11 @@ glm::vec3 parse_vec3(std::string_view text, std::string_view option) {
 
 std::pair<int, int> parse_size(std::string_view text, std::string_view option) {
     const auto x = text.find('x');
-    if (x == std::string_view::npos) throw Error(quoted(option, text) + " must be WIDTHxHEIGHT, e.g. 800x600");
+    const auto digits = [](std::string_view t) {
+        return !t.empty() && std::all_of(t.begin(), t.end(), [](char c) { return c >= '0' && c <= '9'; });
+    };
+    if (x == std::string_view::npos || !digits(text.substr(0, x)) || !digits(text.substr(x + 1)))
+        throw Error(quoted(option, text) + " must be WIDTHxHEIGHT, e.g. 800x600");
     constexpr int big = 1 << 30; // the renderer applies the real limit with its own message
     return {parse_int(text.substr(0, x), option, 1, big), parse_int(text.substr(x + 1), option, 1, big)};
 }

@@ -101,6 +101,17 @@ void add_render_options(CLI::App& cmd, RenderArgs& a, OptionSet set) {
     }
 }
 
+namespace {
+// Where the framing camera stands, seen from the model: +Z, as every default view of glance, unless
+// --up is (nearly) Z; then in front of it as Blender's front view is for Z up (-Y for +Z).
+glm::vec3 framing_direction(glm::vec3 up) {
+    const glm::vec3 u = glm::normalize(up);
+    if (std::abs(u.z) < 0.9f) return {0.0f, 0.0f, 1.0f};
+    return -glm::normalize(glm::cross(u, glm::vec3(1.0f, 0.0f, 0.0f)));
+}
+
+} // namespace
+
 RenderJob parse_render_args(const RenderArgs& a) {
     if (a.model == "-" && a.env == "-") throw Error("the model and --env: only one of them can be read from standard input");
     RenderJob job;
@@ -128,6 +139,15 @@ RenderJob parse_render_args(const RenderArgs& a) {
     job.read.max_file_bytes = std::uint64_t(parse_int(a.max_file_mib, "--max-file-mib", 1, 1 << 20)) << 20;
     s.camera.fov_deg = parse_number(a.fov, "--fov");
     s.camera.up = parse_vec3(a.up, "--up");
+    // The camera is placed once the model is loaded (place_camera); until then a stand-in of
+    // the user's position and look-at, or one the up vector allows, so that ValidSettings checks
+    // the up vector against the view the user will have and not against a placeholder's.
+    if (a.camera_pos && a.look_at) {
+        s.camera.position = parse_vec3(*a.camera_pos, "--camera-pos");
+        s.camera.look_at = parse_vec3(*a.look_at, "--look-at");
+    } else if (std::isfinite(glm::length(s.camera.up)) && glm::length(s.camera.up) > 0.0f) {
+        s.camera.position = s.camera.look_at + framing_direction(s.camera.up);
+    }
     job.range = parse_env_range(a.env_range);
     job.env_rotate = parse_number(a.env_rotate, "--env-rotate");
     job.output.exposure = parse_number(a.exposure, "--exposure");
@@ -166,7 +186,8 @@ const SceneCamera* file_camera(const RenderJob& job, const Scene& scene) {
 }
 } // namespace
 
-void place_camera(ValidSettings& settings, const RenderJob& job, const Scene& scene) {
+std::string place_camera(ValidSettings& settings, const RenderJob& job, const Scene& scene) {
+    std::string warning;
     if (const SceneCamera* file = file_camera(job, scene)) {
         Camera cam = file->camera;
         if (job.camera_pos) cam.position = *job.camera_pos;
@@ -182,22 +203,40 @@ void place_camera(ValidSettings& settings, const RenderJob& job, const Scene& sc
             if (job.camera) throw Error(fmt::format("--camera: the file's camera '{}': {}", printable(file->name), e.problem()));
             placed = false;
         }
-        if (placed) {
-            if (file->aspect && !job.size_given) {
-                // The file's aspect ratio at the width asked for (the default's, 800).
-                const int w = settings.get().film.width;
-                const double h = std::round(double(w) / double(*file->aspect));
-                if (!(h >= 1.0 && h <= double(1 << 20)))
-                    throw Error(fmt::format("--camera: the camera's aspect ratio {:g} makes no image", *file->aspect));
+        if (placed && file->aspect && !job.size_given) {
+            // The file's aspect ratio at the width asked for (the default's, 800).
+            const int w = settings.get().film.width;
+            const double h = std::round(double(w) / double(*file->aspect));
+            std::string problem;
+            if (!(h >= 1.0 && h <= double(1 << 20))) {
+                problem = "makes no image";
+            } else {
+                try {
+                    ValidSettings sized = settings;
+                    sized.set_film_size(w, int(h));
+                } catch (const Error& e) {
+                    problem = fmt::format("makes a {}x{:.0f} image: {}", w, h, e.problem().empty() ? e.what() : e.problem());
+                }
+            }
+            if (!problem.empty()) {
+                const std::string what = fmt::format("the file's camera '{}': its aspect ratio {:g} {}", printable(file->name),
+                                                     *file->aspect, problem);
+                if (job.camera) throw Error("--camera: " + what);
+                warning = what + "; glance frames the model instead"; // a default that cannot make an image is skipped
+                placed = false;
+            } else {
                 settings.set_film_size(w, int(h));
             }
+        }
+        if (placed) {
             settings.set_camera(cam);
-            return;
+            return warning;
         }
     }
     const Film& film = settings.get().film;
     Camera cam = settings.get().camera;
-    const Camera framed = frame_bounds(scene.bounds(), cam.fov_deg, float(film.width) / float(film.height));
+    Camera framed = frame_bounds(scene.bounds(), cam.fov_deg, float(film.width) / float(film.height));
+    framed.position = framed.look_at + framing_direction(cam.up) * glm::length(framed.position - framed.look_at);
     cam.position = job.camera_pos.value_or(framed.position);
     cam.look_at = job.look_at.value_or(framed.look_at);
     try {
@@ -212,6 +251,7 @@ void place_camera(ValidSettings& settings, const RenderJob& job, const Scene& sc
         throw;
     }
     settings.set_camera(cam);
+    return warning;
 }
 
 void report_loading(const RenderArgs& a, const Scene& scene, const Environment& env) {
@@ -317,6 +357,8 @@ ImageFormat check_output_image(const std::string& path, const RenderArgs& a, con
     return format;
 }
 
+void check_not_a_model_file(const std::string& output, const Scene& scene) { check_not_an_input(output, scene.files); }
+
 std::string layer_names() {
     std::string out;
     for (const LayerInfo& l : layer_table()) out += (out.empty() ? "" : ", ") + std::string(l.name);
@@ -334,6 +376,9 @@ int do_render(const RenderArgs& a) {
     const bool to_stdout = a.output == "-";
     if (to_stdout && !a.trace_only && isatty(STDOUT_FILENO))
         throw Error("-o -: standard output is a terminal; pipe or redirect it (the image is binary PNG)");
+    if (to_stdout && a.aov)
+        throw Error("-o -: standard output carries a PNG, which has no layers; write --aov to a .exr file");
+    if (to_stdout && !a.trace_only) check_not_an_input("-", {a.model, a.env});
     const ImageFormat format = to_stdout      ? ImageFormat::Png
                                : a.trace_only ? format_from_path(a.output)
                                               : check_output_image(a.output, a, job);
@@ -346,7 +391,8 @@ int do_render(const RenderArgs& a) {
     const Scene& scene = *in.scene;
     const Environment& env = *in.env;
     report_loading(a, scene, env);
-    place_camera(settings, job, scene);
+    if (!a.trace_only) check_not_a_model_file(a.output, scene); // the files it named are known only now
+    if (const std::string w = place_camera(settings, job, scene); !w.empty()) warn(a.quiet, a.model + ": " + w);
     Progress progress(!a.quiet);
     settings.set_progress([&progress](int done, int total) { progress(done, total); });
     const std::vector<Layer>& layers = job.settings.film.layers;
@@ -439,12 +485,15 @@ int do_compare(const RenderArgs& a, const std::string& extra, bool panels_only) 
     check_not_an_input(a.output, {a.model, a.env});
     const Inputs in(a, job, EnvRange::Hdr, true);
     const Scene& scene = *in.scene;
+    check_not_a_model_file(a.output, scene);
     const Environment& hdr = *in.env;
     const SceneAccel& accel = *in.accel;
     const Environment ldr = hdr.to_ldr();
     report_loading(a, scene, hdr);
 
-    for (ValidSettings& panel : settings) place_camera(panel, job, scene); // a file camera may set the panels' height
+    std::string camera_warning;
+    for (ValidSettings& panel : settings) camera_warning = place_camera(panel, job, scene); // a file camera may set the panels' height
+    if (!camera_warning.empty()) warn(a.quiet, a.model + ": " + camera_warning);
     const int pw = settings.front().get().film.width, ph = settings.front().get().film.height, label_h = std::max(20, ph / 16);
     const int n = int(panels.size()), cols = n <= 4 ? std::min(n, 2) : 3, rows = (n + cols - 1) / cols;
     const std::int64_t sheet_w = std::int64_t(cols) * pw, sheet_h = std::int64_t(rows) * (ph + label_h);
@@ -591,9 +640,20 @@ void print_surfaces(const Scene& scene) {
         fmt::print("  skipped {} cameras (orthographic, or unusable)\n", scene.report.skipped_cameras);
 }
 
+void print_model_info(const Scene& scene, const std::string& path, bool json);
+
 int info_command(const std::string& path, bool json) {
+    std::optional<Environment> from_stdin;
+    if (path == "-") { // told by its content: an image, or else a model
+        const std::vector<unsigned char> bytes = read_user_file("-");
+        if (!is_image_data(bytes)) {
+            print_model_info(parse_model(bytes, "standard input"), path, json);
+            return 0;
+        }
+        from_stdin.emplace(decode_image(bytes, "standard input"), 0.0f, "standard input");
+    }
     if (!is_model(path)) {
-        const Environment env = load_environment(path);
+        const Environment env = from_stdin ? std::move(*from_stdin) : load_environment(path);
         // A multi-layer EXR (glance render --aov): its layers too. Read again by name: a FIFO or
         // standard input, which cannot be, is not taken as EXR by its name.
         std::vector<std::pair<std::string, std::vector<std::string>>> layers;
@@ -630,7 +690,11 @@ int info_command(const std::string& path, bool json) {
         }
         return 0;
     }
-    const Scene scene = load_scene(path);
+    print_model_info(load_scene(path), path, json);
+    return 0;
+}
+
+void print_model_info(const Scene& scene, const std::string& path, bool json) {
     std::size_t vertices = 0;
     for (const Mesh& m : scene.meshes) vertices += m.positions.size();
     const Bounds b = scene.bounds();
@@ -647,7 +711,6 @@ int info_command(const std::string& path, bool json) {
                    json_vec(b.hi), scene.report.degenerate_triangles);
         print_surfaces(scene);
     }
-    return 0;
 }
 
 } // namespace

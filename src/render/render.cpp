@@ -157,7 +157,7 @@ Layer parse_layer(std::string_view name) {
         names += names.empty() ? "" : ", ";
         names += l.name;
     }
-    throw Error("aov", fmt::format("unknown layer '{}' (one of: {})", printable(name), names));
+    throw Error("aov", fmt::format("unknown layer '{}' (one of: {})", printable(cut(name)), names));
 }
 
 namespace {

@@ -2,6 +2,7 @@
 
 #include "glance/error.h"
 #include "glance/file_access.h"
+#include "glance/image.h"
 #include "io/memory.h"
 #include "scene/texture.h"
 
@@ -155,22 +156,18 @@ void check_memory_for(const Scene& scene, const std::string& name, double availa
     check_memory_need(scene.triangle_count(), vertices, detail::surface_data_bytes(scene), name, available_bytes);
 }
 
-namespace {
-
-// "-": standard input, read up to the limit, the format told by its content: a GLB's magic
-// "glTF", a glTF's JSON object (only embedded buffers: there is no folder to resolve files
-// against), or else OBJ text.
-Scene read_model_from_stdin(const ReadLimits& limits) {
-    const std::vector<unsigned char> bytes = read_user_file("-", limits);
-    const std::string name = "standard input";
+Scene parse_model(const std::vector<unsigned char>& bytes, const std::string& name) {
+    if (bytes.empty()) throw Error(name + ": empty: no model was given (an OBJ, glTF or GLB)");
     if (bytes.size() >= 4 && std::equal(bytes.begin(), bytes.begin() + 4, "glTF")) return parse_gltf(bytes, name, true);
     std::size_t i = bytes.size() >= 3 && bytes[0] == 0xEF && bytes[1] == 0xBB && bytes[2] == 0xBF ? 3 : 0; // UTF-8 BOM
     while (i < bytes.size() && (bytes[i] == ' ' || bytes[i] == '\t' || bytes[i] == '\r' || bytes[i] == '\n')) ++i;
     if (i < bytes.size() && bytes[i] == '{') return parse_gltf(bytes, name, false);
-    return parse_obj(std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()), name);
+    if (is_image_data(bytes)) throw Error(name + ": is an image, not a model (an OBJ, glTF or GLB)");
+    Scene scene = parse_obj(std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()), name);
+    if (scene.triangle_count() == 0 && scene.meshes.empty())
+        throw Error(name + ": not a model: no OBJ faces in it, and it is not glTF or GLB");
+    return scene;
 }
-
-} // namespace
 
 Scene load_scene(const std::string& spec, const ReadLimits& limits, const ImageLimits& textures) {
     Scene scene;
@@ -181,7 +178,8 @@ Scene load_scene(const std::string& spec, const ReadLimits& limits, const ImageL
     } else if (spec == "teapot") {
         scene.meshes.push_back(make_teapot());
     } else if (spec == "-") {
-        scene = read_model_from_stdin(limits);
+        scene = parse_model(read_user_file("-", limits), "standard input");
+        scene.files = {"-"};
     } else {
         const std::string ext = lower_extension(spec);
         if (ext == ".obj") scene = load_obj(spec, limits, textures);

@@ -84,7 +84,7 @@ const BadCase kCases[] = {
     {"camera_pos_inf", "--camera-pos inf,0,0", "--camera-pos"},
     {"look_at_is_camera", "--camera-pos 1,1,1 --look-at 1,1,1", "--look-at"},
     {"up_zero", "--up 0,0,0", "--up"},
-    {"up_along_view", "--up 0,0,1", "--up"},
+    {"up_along_view", "--up 0,0,1 --camera-pos 0,0,5 --look-at 0,0,0", "--up"},
     {"blend_unknown", "--blend fancy", "--blend"},
     {"blend_constant_out_of_range", "--blend constant:2", "--blend"},
     {"blend_f90_garbage", "--blend schlick:x", "--blend"},

@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 using namespace glance;
 
 namespace {
@@ -103,3 +105,77 @@ TEST(CameraChoice, ADefaultCameraThatCannotSeeTheModelGivesWayToTheFraming) {
     }
 }
 
+
+// Issue 22: "unusable cameras are skipped, never fatal" held for the camera's placement but not
+// for its aspect ratio: 1e-6, 0.002 or 1e5 ended in "--camera: ..." or "--size: image size
+// 800x400000 exceeds ..." though no flag was given.
+TEST(CameraChoice, ADefaultCameraWhoseAspectRatioMakesNoImageIsSkippedWithAWarning) {
+    for (const float aspect : {1e-6f, 0.002f, 1e5f}) {
+        Scene scene = scene_with_cameras();
+        scene.cameras[0].aspect = aspect;
+        cli::RenderArgs a;
+        const cli::RenderJob job = cli::parse_render_args(a);
+        ValidSettings settings(job.settings);
+        const std::string warning = cli::place_camera(settings, job, scene);
+        EXPECT_NE(warning.find("'front'"), std::string::npos) << aspect << ": " << warning;
+        EXPECT_NE(warning.find("aspect ratio"), std::string::npos) << warning;
+        EXPECT_EQ(settings.get().film.width, 800) << aspect;
+        EXPECT_EQ(settings.get().film.height, 800) << aspect; // the film as asked for
+        EXPECT_EQ(settings.get().camera.position, frame_bounds(scene.bounds(), 40.0f, 1.0f).position) << aspect;
+        a.camera = "front"; // named by the user: an error, naming the camera
+        try {
+            placed(a, scene);
+            ADD_FAILURE() << aspect;
+        } catch (const Error& e) {
+            EXPECT_NE(std::string(e.what()).find("--camera: the file's camera 'front'"), std::string::npos) << e.what();
+        }
+    }
+    // A usable default camera gives no warning.
+    const Scene scene = scene_with_cameras();
+    const cli::RenderJob job = cli::parse_render_args({});
+    ValidSettings settings(job.settings);
+    EXPECT_EQ(cli::place_camera(settings, job, scene), "");
+}
+
+// Issue 22: `--up 0,0,1 --camera-pos 5,0,0 --look-at 0,0,0` was refused ("--up: must not be
+// parallel to the view direction") for every camera position: the up vector was checked against
+// the placeholder camera before the real one was placed.
+TEST(CameraChoice, EveryAxisAlignedUpWorksWithCamerasValidForIt) {
+    Scene scene;
+    scene.spheres.push_back({});
+    const glm::vec3 axes[] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+    for (const glm::vec3 up : axes) {
+        for (const glm::vec3 side : axes) {
+            if (std::abs(glm::dot(up, side)) > 0.5f) continue; // a camera along the up axis is invalid for it
+            cli::RenderArgs a;
+            a.up = fmt::format("{},{},{}", up.x, up.y, up.z);
+            a.up_given = true;
+            a.camera_pos = fmt::format("{},{},{}", 5 * side.x, 5 * side.y, 5 * side.z);
+            a.look_at = "0,0,0";
+            const Camera c = placed(a, scene);
+            EXPECT_EQ(c.position, 5.0f * side) << a.up << " from " << *a.camera_pos;
+            EXPECT_EQ(c.up, up);
+            // Only the position: the look-at is the framing's.
+            a.look_at.reset();
+            EXPECT_EQ(placed(a, scene).position, 5.0f * side) << a.up;
+        }
+        // No camera flag but --up: the framing stands where the up vector allows.
+        cli::RenderArgs a;
+        a.up = fmt::format("{},{},{}", up.x, up.y, up.z);
+        a.up_given = true;
+        const Camera framed = placed(a, scene);
+        const glm::vec3 view = glm::normalize(framed.look_at - framed.position);
+        EXPECT_LT(std::abs(glm::dot(view, up)), 0.1f) << a.up;
+    }
+    // A camera that is parallel to its up is still refused, naming --up.
+    cli::RenderArgs a;
+    a.up = "0,0,1";
+    a.camera_pos = "0,0,5";
+    a.look_at = "0,0,0";
+    try {
+        placed(a, scene);
+        ADD_FAILURE();
+    } catch (const Error& e) {
+        EXPECT_NE(cli::message_for(cli::Command::Render, e).find("--up"), std::string::npos) << e.what();
+    }
+}
