@@ -180,8 +180,16 @@ class JsonCheck {
                 if (!ok) throw fail(where + ": " + key + (n == 1 ? " is not a number" : " is not an array of " + std::to_string(n) + " numbers"));
             };
             numbers(m, "alphaCutoff", 1);
+            // An extension is a JSON object (glTF 2.0 §3.12); tinygltf drops one that is not, so
+            // `"KHR_materials_ior": 5` would be read as no ior at all.
+            if (const auto ext = m.find("extensions"); ext != m.end()) {
+                if (!ext->is_object()) throw fail(where + ": extensions is not an object");
+                for (const auto& [key, value] : ext->items())
+                    if (!value.is_object()) throw fail(where + ": " + cut(key) + " is not an object");
+            }
             const auto pbr = m.find("pbrMetallicRoughness");
-            if (pbr == m.end() || !pbr->is_object()) return;
+            if (pbr != m.end() && !pbr->is_object()) throw fail(where + ": pbrMetallicRoughness is not an object");
+            if (pbr == m.end()) return;
             numbers(*pbr, "baseColorFactor", 4);
             numbers(*pbr, "metallicFactor", 1);
             numbers(*pbr, "roughnessFactor", 1);
@@ -605,10 +613,7 @@ class Reader {
         m.metallic = unit(pbr.metallicFactor, "metallicFactor");
         m.roughness = unit(pbr.roughnessFactor, "roughnessFactor");
         m.ior = 1.5f; // glTF 2.0 §3.9.2's dielectric (F0 = 0.04)
-        const auto ior_ext = g.extensions.find("KHR_materials_ior");
-        if (ior_ext != g.extensions.end() && !ior_ext->second.IsObject()) // an extension is a JSON object (glTF 2.0 §3.12)
-            throw fail(where + ": KHR_materials_ior is not an object");
-        if (const auto ext = ior_ext; ext != g.extensions.end() && ext->second.Has("ior")) {
+        if (const auto ext = g.extensions.find("KHR_materials_ior"); ext != g.extensions.end() && ext->second.Has("ior")) {
             const tinygltf::Value& v = ext->second.Get("ior");
             // The extension's schema: 0 (its F0 = 1 case), or at least 1
             const double ior = v.IsNumber() ? v.GetNumberAsDouble() : -1.0;

@@ -138,6 +138,11 @@ TEST(GltfMaterials, FactorsOutsideTheirRangesAreErrors) {
         {R"({"alphaMode":"MASK","alphaCutoff":-1})", "alphaCutoff -1 is not a finite number >= 0"},
         {R"({"extensions":{"KHR_materials_ior":{"ior":0.5}}})", "KHR_materials_ior's ior 0.5 is not 0 or in [1, 1000]"},
         {R"({"extensions":{"KHR_materials_ior":{"ior":"glass"}}})", "ior (not a number)"},
+        // Issue 22: an extension that is not an object was accepted silently (its ior ignored).
+        {R"({"extensions":{"KHR_materials_ior":5}})", "KHR_materials_ior is not an object"},
+        {R"({"extensions":{"KHR_materials_ior":[1.45]}})", "KHR_materials_ior is not an object"},
+        {R"({"extensions":5})", "extensions is not an object"},
+        {R"({"pbrMetallicRoughness":5})", "pbrMetallicRoughness is not an object"},
         {R"({"pbrMetallicRoughness":{"baseColorTexture":{"index":3}}})", "refers to texture 3, which does not exist"},
         {R"({"pbrMetallicRoughness":{"baseColorTexture":{"index":-1}}})", "index -1 is not a whole number"},
     };
