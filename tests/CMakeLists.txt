@@ -68,6 +68,20 @@ set_tests_properties(install.consumer_builds_against_installed_package PROPERTIE
 # stale or when the document cites a test that does not exist.
 add_test(NAME docs.reliability_results_are_current
   COMMAND ${PROJECT_SOURCE_DIR}/tools/reliability-results.sh ${PROJECT_BINARY_DIR} --check)
+# Every sh and python block of README.md and docs/*.md runs (tools/run-doc-blocks.py), or says on
+# the line before it why it cannot run here; blocks that use ../shared/data in their own test.
+find_program(GLANCE_DOCS_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH) # Debian's, with numpy, as the module's
+# Not under the sanitizers: the python blocks would load an instrumented module into an
+# uninstrumented Python (python.pytest does that with its own preload).
+foreach(shared "" "_SharedData")
+  if(GLANCE_SANITIZE)
+    break()
+  endif()
+  add_test(NAME docs.commands_run${shared}
+    COMMAND ${GLANCE_DOCS_PYTHON} ${PROJECT_SOURCE_DIR}/tools/run-doc-blocks.py ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}
+            $<$<BOOL:${shared}>:--shared>)
+  set_tests_properties(docs.commands_run${shared} PROPERTIES TIMEOUT 900)
+endforeach()
 target_link_libraries(test_render PRIVATE TBB::tbb) # this_task_arena, to see the render's arena
 
 # libglance exports its API only: no standard-library instances, no CLI (cmake/libglance.map).
