@@ -1,4 +1,5 @@
-from typing import Any, Literal, Sequence
+import os
+from typing import Any, Literal, Sequence, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -7,9 +8,12 @@ from . import fresnel as fresnel
 
 __version__: str
 
+# A path as open() takes it; one with a NUL raises ValueError.
+_Path = Union[str, bytes, os.PathLike[str], os.PathLike[bytes]]
+
 class Environment:
     @staticmethod
-    def load(path: str, range: Literal["hdr", "ldr"] = "hdr", rotate: float = 0.0) -> Environment: ...
+    def load(path: _Path, range: Literal["hdr", "ldr"] = "hdr", rotate: float = 0.0) -> Environment: ...
     @property
     def light(self) -> dict[str, Any]: ...
     @property
@@ -21,7 +25,7 @@ class Environment:
 
 class Scene:
     @staticmethod
-    def load(path: str) -> Scene: ...
+    def load(path: _Path) -> Scene: ...
     @property
     def triangles(self) -> int: ...
     @property
@@ -65,4 +69,10 @@ def render_layers(
     layers: str | Sequence[str],
     **options: Any,
 ) -> dict[str, npt.NDArray[np.float32]]: ...
-def write_image(path: str, image: npt.ArrayLike, exposure: float = 0.0, tonemap: Literal["aces", "reinhard", "none"] = "aces") -> None: ...
+def write_image(
+    path: _Path,
+    image: npt.ArrayLike,
+    exposure: float = 0.0,
+    tonemap: Literal["aces", "reinhard", "none"] = "aces",
+    comment: str = "",
+) -> None: ...

@@ -5,6 +5,13 @@ eta inverted, as pbrt-v4's FrDielectric); eta is n2/n1. Arguments broadcast agai
 float32 arrays give float32 results, anything else float64. s is E perpendicular to the plane of
 incidence (the note's "parallel to the surface"; pbrt's r_perp), p is E in it (pbrt's r_parl,
 zero at Brewster's angle).
+
+Every argument is any array numpy can make (any strides, broadcast views, any order, 0-d,
+empty), read where it lies. Each must lie in its range, the registry's as `glance fresnel`
+checks it: cos_i in [-1, 1], eta in [0.001, 1000], k in [0, 1000], f0 in [0, 0.996008] (F0 of
+eta = 1000), f90 and tint in [0, 1]; NaN lies in none. Outside, ValueError names the argument
+and the range ("eta: -1.5 is outside [0.001, 1000]"). Over the ranges every reflectance is in
+[0, 1], refracted_cos in [0, 1], f0_from_ior in [0, 0.996008] and ior_from_f0 in [1, 1000].
 """
 from types import MappingProxyType as _Proxy
 
@@ -44,7 +51,10 @@ _conductor, _conductor_s, _conductor_p = _form("_conductor"), _form("_conductor_
 
 
 def dielectric_sp(cos_i, eta):
-    """dielectric_sp(cos_i, eta) -> (s, p): the exact reflectances of the two polarisations."""
+    """dielectric_sp(cos_i, eta) -> (s, p): the exact reflectances of the two polarisations.
+
+    cos_i in [-1, 1], eta in [0.001, 1000], else ValueError.
+    """
     return _dielectric_s(cos_i, eta), _dielectric_p(cos_i, eta)
 
 
@@ -52,6 +62,7 @@ def schlick(*args):
     """schlick(f0, cos_i) or schlick(f0, f90, cos_i): F0 + (F90 - F0)(1 - cos)^5 (F90 = 1 in the first form).
 
     The note prints F0 + F90 (1 - c)^5; this is the form that reaches F90 at grazing incidence.
+    f0 in [0, 0.996008], f90 in [0, 1], cos_i in [-1, 1], else ValueError.
     """
     if len(args) == 2:
         return _schlick2(*args)
@@ -70,13 +81,19 @@ def _eta_k(eta, k):
 
 
 def conductor(cos_i, eta, k=None):
-    """conductor(cos_i, eta, k) or conductor(cos_i, n + 1j*k): unpolarised reflectance of a conductor (complex index)."""
+    """conductor(cos_i, eta, k) or conductor(cos_i, n + 1j*k): unpolarised reflectance of a conductor (complex index).
+
+    cos_i in [-1, 1], eta (n) in [0.001, 1000], k in [0, 1000], else ValueError.
+    """
     e, kk = _eta_k(eta, k)
     return _conductor(cos_i, e, kk)
 
 
 def conductor_sp(cos_i, eta, k=None):
-    """conductor_sp(cos_i, eta, k) -> (s, p): the conductor's reflectance of each polarisation."""
+    """conductor_sp(cos_i, eta, k) -> (s, p): the conductor's reflectance of each polarisation.
+
+    cos_i in [-1, 1], eta (n) in [0.001, 1000], k in [0, 1000], else ValueError.
+    """
     e, kk = _eta_k(eta, k)
     return _conductor_s(cos_i, e, kk), _conductor_p(cos_i, e, kk)
 
