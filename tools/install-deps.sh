@@ -14,7 +14,7 @@ packages=(
   libepoxy-dev libegl-dev libegl-mesa0 libgl1-mesa-dri glslang-tools  # tests/gl: headless EGL + GL (llvmpipe), glslangValidator
   libglfw3-dev libimgui-dev xvfb xauth  # glance view: window, panel; tests/view and bench/view.sh run it under Xvfb
   help2man man-db bash-completion       # the man page glance(1) and its test; the bash completion's test
-  python3-dev python3-pybind11 python3-numpy python3-pytest  # the Python module (python/) and its tests
+  python3-dev python3-pybind11 python3-numpy python3-pytest python3-hypothesis  # the Python module (python/) and its tests
   jupyter-nbconvert python3-ipykernel python3-matplotlib     # examples/fresnel.ipynb, run by ctest
   openimageio-tools                 # tests/cli/test_aov.cpp: OIIO reads the --aov layers
 )
