@@ -26,7 +26,9 @@ int do_view(const RenderArgs& a, const ViewArgs& v) {
     Scene scene = load_scene(a.model, job.read, job.settings.film.limits);
     Environment env = load_environment(a.env, EnvRange::Hdr, job.env_rotate, job.settings.film.limits, job.read);
     report_loading(a, scene, env);
-    place_camera(settings, job, scene); // as render places it: --frames N --screenshot is render's view
+    if (v.screenshot) check_not_a_model_file(*v.screenshot, scene); // the files it named are known only now
+    // As render places it: --frames N --screenshot is render's view.
+    if (const std::string w = place_camera(settings, job, scene); !w.empty()) warn(a.quiet, a.model + ": " + w);
     view::ViewJob view{.scene = std::move(scene),
                        .model_name = a.model,
                        .env = std::move(env),
