@@ -1,8 +1,8 @@
 # libFuzzer harnesses: configure a separate build with clang and GLANCE_FUZZ=ON (see
 # docs/RELIABILITY.md). The library is built with ASan + UBSan and coverage instrumentation.
-foreach(h fuzz_image fuzz_obj fuzz_gltf fuzz_cli_values fuzz_encode fuzz_render_options)
+foreach(h fuzz_image fuzz_obj fuzz_gltf fuzz_cli_values fuzz_encode fuzz_render_options fuzz_texture)
   add_executable(${h} ${h}.cpp)
-  if(h STREQUAL fuzz_obj) # it holds the parse in pieces to the one pass: an internal of the scene module
+  if(h STREQUAL fuzz_obj OR h STREQUAL fuzz_texture) # internals of the scene module: the parse in pieces, the texture budget
     target_link_libraries(${h} PRIVATE glance_internal)
   else()
     target_link_libraries(${h} PRIVATE glance)

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Runs one libFuzzer harness over its committed seed corpus for a time budget.
 #   fuzz/run.sh BUILD_DIR NAME SECONDS [WORK_DIR]
-# NAME is image, obj, gltf, cli_values, encode or render_options. New inputs go to WORK_DIR/NAME
+# NAME is image, obj, gltf, cli_values, encode, render_options or texture. New inputs go to WORK_DIR/NAME
 # (default: a temp folder), crashes to WORK_DIR/artifacts/. Exits non-zero on any finding.
 # FUZZ_MALLOC_LIMIT_MB (default 2048, libFuzzer's own) lowers the largest single allocation
 # allowed; at 1024 fuzz_image still reports OpenEXR's header reservations (docs/RELIABILITY.md,

@@ -9,6 +9,7 @@
 #include <glm/glm.hpp>
 
 #include <algorithm>
+#include <new>
 #include <cmath>
 #include <numbers>
 
@@ -211,10 +212,15 @@ Environment Environment::to_ldr() const {
 
 Environment load_environment(const std::string& spec, EnvRange range, float rotate_deg, const ImageLimits& limits,
                              const ReadLimits& read) {
-    Environment env = spec == "default" ? Environment(make_default_environment(), rotate_deg, "default")
-                                        : Environment(load_image(spec, limits, read), rotate_deg, spec);
-    if (range == EnvRange::Ldr) return env.to_ldr();
-    return env; // moved, not copied (a conditional expression here copied the whole map)
+    try {
+        Environment env = spec == "default" ? Environment(make_default_environment(), rotate_deg, "default")
+                                            : Environment(load_image(spec, limits, read), rotate_deg, spec);
+        if (range == EnvRange::Ldr) return env.to_ldr();
+        return env; // moved, not copied (a conditional expression here copied the whole map)
+    } catch (const std::bad_alloc&) {
+        // Within the limits, yet more than this process may have (a ulimit, a container): named.
+        throw Error(spec + ": not enough memory for this map and its analysis");
+    }
 }
 
 } // namespace glance

@@ -12,6 +12,7 @@
 #include <bit>
 #include <cmath>
 #include <filesystem>
+#include <new>
 #include <optional>
 
 namespace glance {
@@ -169,7 +170,22 @@ Scene parse_model(const std::vector<unsigned char>& bytes, const std::string& na
     return scene;
 }
 
+namespace {
+Scene load_scene_unguarded(const std::string& spec, const ReadLimits& limits, const ImageLimits& textures);
+} // namespace
+
 Scene load_scene(const std::string& spec, const ReadLimits& limits, const ImageLimits& textures) {
+    try {
+        return load_scene_unguarded(spec, limits, textures);
+    } catch (const std::bad_alloc&) {
+        // Within the limits and the memory check, yet more than this process may have (a ulimit,
+        // a container): named, as any other refusal.
+        throw Error((spec == "-" ? std::string("standard input") : spec) + ": not enough memory to load this model");
+    }
+}
+
+namespace {
+Scene load_scene_unguarded(const std::string& spec, const ReadLimits& limits, const ImageLimits& textures) {
     Scene scene;
     if (spec == "sphere") {
         scene.spheres.push_back(Sphere{});
@@ -200,5 +216,6 @@ Scene load_scene(const std::string& spec, const ReadLimits& limits, const ImageL
     check_memory_for(scene, spec);
     return scene;
 }
+} // namespace
 
 } // namespace glance

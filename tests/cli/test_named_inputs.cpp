@@ -158,3 +158,31 @@ TEST(NamedInputs, LongValuesAreCutInMessages) {
         EXPECT_NE(r.err.find("xxx..."), std::string::npos) << r.err.substr(0, 200);
     }
 }
+
+// Issue 22: under a memory limit an allocation failure said "out of memory" naming no file. Within
+// the image limits and the memory check (which counts the machine's memory, not a ulimit), a map
+// or model too large for this process is refused naming it. The same limit renders without the
+// map, so it is the map's memory that is refused.
+TEST(NamedInputs, AnAllocationThatFailsNamesTheFile) {
+#if defined(__SANITIZE_ADDRESS__)
+    GTEST_SKIP() << "AddressSanitizer's shadow memory needs more address space than the limit this test sets";
+#endif
+    test::ScratchDir d;
+    const int w = 4096, h = 2048;
+    std::string pfm = "PF\n" + std::to_string(w) + " " + std::to_string(h) + "\n-1.0\n";
+    const float one = 1.0f;
+    std::string row;
+    for (int i = 0; i < 3 * w; ++i) row.append(reinterpret_cast<const char*>(&one), 4);
+    for (int y = 0; y < h; ++y) pfm += row;
+    test::write_bytes(d / "big.pfm", pfm); // 100 MB: 400 MB of address space cannot read, decode and analyse it
+    const std::string limit = "ulimit -v 400000 && ";
+    const auto ok = shell(limit + kGlance + " render sphere --size 8x8 -q -o small.png", d);
+    ASSERT_EQ(ok.status, 0) << "the limit itself is too tight here: " << ok.err;
+    for (const std::string& cmd : {kGlance + " render sphere --env big.pfm --size 8x8 -q -o out.png",
+                                   kGlance + " compare sphere --env big.pfm --size 8x8 -q -o out.png"}) {
+        const auto r = shell(limit + cmd + " > /dev/null", d);
+        EXPECT_EQ(r.status, 1) << cmd << ": " << r.err;
+        EXPECT_NE(r.err.find("big.pfm: not enough memory"), std::string::npos) << cmd << ": " << r.err;
+    }
+    EXPECT_FALSE(fs::exists(d / "out.png"));
+}
