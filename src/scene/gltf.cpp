@@ -235,6 +235,16 @@ std::string_view json_text(const std::vector<unsigned char>& bytes, bool binary,
     const auto end = checked::add(20, u32(12));
     if (!end || *end > bytes.size() || u32(8) > bytes.size())
         throw Error(name + ": invalid GLB: a chunk or the declared length is past the end of the file");
+    // The chunk after the JSON (BIN): its header and its data within the declared length.
+    // tinygltf compares the data's length with the file without the 8 bytes of the chunk's
+    // header, and then copies up to 8 bytes past the end (found by fuzz_gltf).
+    const std::uint64_t total = u32(8);
+    if (*end < total) {
+        if (*end + 8 > total) throw Error(name + ": invalid GLB: a chunk header is cut off at the end of the file");
+        if (*end + 8 + std::uint64_t(u32(std::size_t(*end))) > total)
+            throw Error(name + ": invalid GLB: the chunk after the JSON claims " + std::to_string(u32(std::size_t(*end))) +
+                        " bytes, past the end of the file");
+    }
     return {base + 20, u32(12)};
 }
 

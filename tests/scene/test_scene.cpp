@@ -244,3 +244,12 @@ TEST(ObjBadInput, ZeroLengthNormalsAreRecomputedAndCounted) {
     EXPECT_GT(s.report.repaired_normals, 0);
     for (const glm::vec3 n : s.meshes[0].normals) EXPECT_NEAR(std::abs(n.z), 1.0f, 1e-6);
 }
+
+// fuzz_gltf (issue 22's runs): a GLB whose BIN chunk claims 84 bytes where 80 remain. tinygltf
+// checks the chunk's data against the file without its 8-byte header and copied past the end of
+// the buffer (a heap overflow under ASan); glance refuses the chunk first.
+TEST(SceneRegression, AGlbChunkPastTheEndIsRefusedBeforeTinygltfReadsIt) {
+    const std::string file = std::string(GLANCE_TEST_DIR) + "/scene/regression/tinygltf-glb-bin-chunk-past-end.glb";
+    const std::string e = test::error_of([&] { glance::load_scene(file); });
+    EXPECT_NE(e.find("invalid GLB: the chunk after the JSON claims 84 bytes, past the end of the file"), std::string::npos) << e;
+}
