@@ -156,6 +156,9 @@ int run(int argc, char** argv) {
     view_cmd->add_option("--spin", va.spin, "Turn the camera about the model by DEG degrees each frame")->capture_default_str();
     view_cmd->add_option("--drop", va.drops, "After the first frame, load FILE as if dropped on the window (scripts, tests)");
     view_cmd->add_option("--keys", va.keys, "After the first frame (and --drop), press these keys: 1-4 f r s h (scripts, tests)");
+    view_cmd->add_option("--drag", va.drags,
+                         "After the keys, a left drag X0,Y0,X1,Y1 in window pixels, pressed, moved and released within "
+                         "one frame (repeatable; scripts, tests)");
 
     FresnelArgs fa;
     CLI::App* fresnel_cmd = app.add_subcommand("fresnel", "Reflectance against the angle of incidence, as a table");

@@ -128,6 +128,7 @@ struct ViewArgs {
     std::string spin = "0";
     std::vector<std::string> drops;
     std::string keys;
+    std::vector<std::string> drags; ///< X0,Y0,X1,Y1 each: a left drag within one frame
 };
 int do_view(const RenderArgs& args, const ViewArgs& view);
 int do_compare(const RenderArgs& args, const std::string& panels, bool panels_only = false);

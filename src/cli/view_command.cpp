@@ -23,6 +23,14 @@ int do_view(const RenderArgs& a, const ViewArgs& v) {
     }
     for (const char key : v.keys)
         if (!std::strchr("1234frsh", key)) throw Error(fmt::format("--keys: '{}' is not one of 1 2 3 4 f r s h", printable(std::string(1, key))));
+    std::vector<view::ViewJob::Drag> drags;
+    for (const std::string& text : v.drags) {
+        const std::vector<std::string> parts = split_list(text);
+        if (parts.size() != 4) throw Error(fmt::format("--drag: '{}' must be X0,Y0,X1,Y1 in window pixels", printable(cut(text))));
+        double p[4];
+        for (int i = 0; i < 4; ++i) p[i] = parse_number(parts[std::size_t(i)], "--drag");
+        drags.push_back({p[0], p[1], p[2], p[3]});
+    }
     Scene scene = load_scene(a.model, job.read, job.settings.film.limits);
     Environment env = load_environment(a.env, EnvRange::Hdr, job.env_rotate, job.settings.film.limits, job.read);
     report_loading(a, scene, env);
@@ -43,7 +51,7 @@ int do_view(const RenderArgs& a, const ViewArgs& v) {
                        .spin = spin,
                        .drops = v.drops,
                        .keys = v.keys,
-                       .drags = {},
+                       .drags = std::move(drags),
                        .timings = a.timings,
                        .quiet = a.quiet};
     return view::run(std::move(view));

@@ -35,7 +35,7 @@ struct ViewJob {
     struct Drag {
         double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
     };
-    std::vector<Drag> drags;    ///< after the keys, in the same frame (programs and tests; no flag yet)
+    std::vector<Drag> drags;    ///< after the keys, in the same frame (--drag; programs and tests)
     bool timings = false;       ///< with frames: a JSON line of frame times on stderr
     bool quiet = false;
 };

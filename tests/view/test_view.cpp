@@ -365,6 +365,24 @@ TEST_F(ViewInProcess, AQuickDragTurnsByTheEventsPositions) {
     EXPECT_GE(psnr(b, glance::load_image(halves)), 40.0);
 }
 
+// The command line's --drag is the same drag, through the same handlers: the screenshot equals
+// the in-process one byte for byte; a malformed value is refused before the window opens.
+TEST_F(ViewInProcess, TheDragFlagIsTheSameDrag) {
+    const glance::Scene teapot = glance::load_scene("teapot");
+    glance::Camera start;
+    const glance::Camera framed = glance::frame_bounds(teapot.bounds(), start.fov_deg, 96.0f / 72.0f);
+    start.position = framed.position;
+    start.look_at = framed.look_at;
+    const std::string in_process = path("in-process.pfm"), flag = path("flag.pfm");
+    ASSERT_EQ(run(start, {{30, 40, 70, 28}}, in_process), 0);
+    const RunResult r = view("teapot --size 96x72 --spp 1 --drag 30,40,70,28 --frames 3 --screenshot '" + flag + "' -q");
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(glance::load_image(flag).pixels, glance::load_image(in_process).pixels);
+    const RunResult bad = view("teapot --size 96x72 --drag 1,2,3 --frames 3 --screenshot '" + path("bad.pfm") + "' -q");
+    EXPECT_EQ(bad.status, 1);
+    EXPECT_NE(bad.err.find("--drag: '1,2,3' must be X0,Y0,X1,Y1"), std::string::npos) << bad.err;
+}
+
 TEST_F(View, SharedDataBunnyUnderCity) {
     const std::string bunny = test::shared_data("mesh/bunny.obj"), city = test::shared_data("env/city.hdr");
     if (!std::filesystem::exists(bunny) || !std::filesystem::exists(city)) GTEST_SKIP() << "no ../shared/data";
