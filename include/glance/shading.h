@@ -2,7 +2,8 @@
 // surface point. Pure: plain inputs resolved once per render, no allocation, no callbacks, no
 // optional values, written so that a GLSL translation can mirror it line for line (with the
 // forms of fresnel.h and the dispatch of fresnel_model.h, the only other code it calls) and every
-// backend (CPU; OpenGL and Python to come) computes the same colour.
+// backend computes the same colour: the CPU renderer, and shaders/shading.glsl for the OpenGL
+// backend, the viewer and your own GLSL (the Python module calls the CPU renderer).
 //
 // With n the unit normal turned toward the viewer, v the unit vector toward the viewer,
 // c = clamp(n·v, 0, 1), r = 2c n − v the mirror direction and l toward the environment's light:

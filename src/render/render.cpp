@@ -72,15 +72,17 @@ void validate_look(const Look& look) {
     if (!in_unit_cube(m.diffuse)) throw Error("diffuse", "each component must be in [0, 1]");
     if (!in_unit_cube(m.specular)) throw Error("specular", "each component must be in [0, 1]");
     if (!(m.shininess >= 0.0f && m.shininess <= 1e6f)) throw Error("shininess", "must be in [0, 1e6]");
-    fr::check_eta(m.ior, "ior"); // checked even when f0 or a conductor replaces it, as it always was
+    // The index that describes the surface: an ior that f0 or a conductor replaces is not used,
+    // so it is not checked either (a value the user never gave could not be refused sensibly).
     if (m.f0) fr::check_f0(*m.f0, "f0");
+    else if (!m.conductor) fr::check_eta(m.ior, "ior");
     const FresnelParams blend = resolve_fresnel(look.fresnel, interface_of(m)); // the indices' ranges, the model's parameter and surface
     if (look.polarizer_deg) {
         if (!std::isfinite(*look.polarizer_deg) || std::abs(*look.polarizer_deg) > 360.0f)
             throw Error("polarizer", "must be an angle in degrees in [-360, 360]");
         if (!has_sp_split(blend.model))
             throw Error("polarizer", fmt::format("needs a Fresnel form with an s/p split: '{}' has none; use exact (or a "
-                                                 "conductor: --material gold)",
+                                                 "conductor, such as the named material gold)",
                                                  model_info(blend.model).name));
     }
 }

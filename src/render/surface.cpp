@@ -117,8 +117,8 @@ std::vector<ResolvedSurface> resolve_surfaces(const Scene& scene, const Look& lo
                 r.shading.fresnel = resolve_fresnel(look.fresnel, dielectric_interface(ior));
             }
             if (look.polarizer_deg && !has_sp_split(r.shading.fresnel.model))
-                throw fail("is metallic (Schlick's form on its base colour), which has no s/p split for --polarizer; "
-                           "give the surface with --material or --ior");
+                throw fail("is metallic (Schlick's form on its base colour), which has no s/p split for the polarizing "
+                           "filter; give the surface as a named material or an ior");
         }
         if (!keep.shininess) r.shading.shininess = m.gltf ? shininess_of_roughness(m.roughness) : m.shininess.value_or(base.shininess);
         // kd, ks and F0 from the base colour factor alone; varying surfaces redo this per hit.

@@ -189,7 +189,9 @@ TEST(Polarizer, MeanOfComplementaryFiltersIsHalfTheUnfilteredImage) {
     }
 }
 
-TEST(Polarizer, WithoutTheFlagTheImageIsUnchanged) {
+// Without a filter the plain render and the layered one (which carries the filter's code) agree
+// bit for bit.
+TEST(Polarizer, WithoutAFilterThePlainAndTheLayeredPathsAgree) {
     const Scene scene = unit_sphere();
     const Environment env(make_default_environment(128));
     RenderSettings s = mirror_only(std::nullopt);

@@ -191,6 +191,14 @@ TEST(RenderBadInput, SettingsUseTheFresnelRangesAndNameTheirFields) {
     };
     s.look.material.ior = 1001.0f;
     EXPECT_EQ(field_of(s), "ior");
+    // An ior that f0 or a conductor replaces is not the surface's: not checked (issue 23's
+    // review found it refused though unused).
+    s.look.material.f0 = 0.04f;
+    EXPECT_EQ(field_of(s), "(accepted)");
+    s.look.material.f0.reset();
+    apply_named_material(s.look.material, "gold");
+    s.look.material.ior = std::numeric_limits<float>::quiet_NaN();
+    EXPECT_EQ(field_of(s), "(accepted)");
     s = {};
     s.look.material.f0 = 0.999f;
     EXPECT_EQ(field_of(s), "f0");
