@@ -1,4 +1,4 @@
-// glance/shaders/render.glsl -- what the stages of the OpenGL backend (src/gl/render_gl.cpp,
+// glance/shaders/render.glsl -- what the stages of the OpenGL backend (src/gl/renderer.cpp,
 // docs/GL.md) share: the CPU's pinhole camera per pixel, the nearest of a list of exact spheres,
 // the shadow map lookup and the surface colour of src/render/render.cpp (shading_normals, then
 // shade_samples with shade() of shading.glsl, or an output variable). Concatenated after
