@@ -308,6 +308,14 @@ class ViewInProcess : public View {
         View::SetUp();
         if (!IsSkipped() && !HasFatalFailure()) setenv("DISPLAY", server().display().c_str(), 1);
     }
+    // The camera the viewer starts with for the teapot at 96x72: render's framing.
+    static glance::Camera framed_teapot() {
+        glance::Camera start;
+        const glance::Camera framed = glance::frame_bounds(glance::load_scene("teapot").bounds(), start.fov_deg, 96.0f / 72.0f);
+        start.position = framed.position;
+        start.look_at = framed.look_at;
+        return start;
+    }
     // The teapot at 96x72, 1 spp, from camera, for 3 frames, then the screenshot.
     int run(const glance::Camera& camera, std::vector<glance::view::ViewJob::Drag> drags, const std::string& shot) {
         glance::RenderSettings s;
@@ -342,11 +350,7 @@ class ViewInProcess : public View {
 // old button handler re-read the live cursor, so a drag within one frame turned by the wrong
 // amount, or not at all.)
 TEST_F(ViewInProcess, AQuickDragTurnsByTheEventsPositions) {
-    const glance::Scene teapot = glance::load_scene("teapot");
-    glance::Camera start;
-    const glance::Camera framed = glance::frame_bounds(teapot.bounds(), start.fov_deg, 96.0f / 72.0f);
-    start.position = framed.position;
-    start.look_at = framed.look_at;
+    const glance::Camera start = framed_teapot();
     const glance::view::ViewJob::Drag d{30, 40, 70, 28}; // 40 px right, 12 px up
     glance::view::Orbit o = glance::view::orbit_of(start);
     glance::view::turn(o, d.x1 - d.x0, d.y1 - d.y0);
@@ -368,11 +372,7 @@ TEST_F(ViewInProcess, AQuickDragTurnsByTheEventsPositions) {
 // The command line's --drag is the same drag, through the same handlers: the screenshot equals
 // the in-process one byte for byte; a malformed value is refused before the window opens.
 TEST_F(ViewInProcess, TheDragFlagIsTheSameDrag) {
-    const glance::Scene teapot = glance::load_scene("teapot");
-    glance::Camera start;
-    const glance::Camera framed = glance::frame_bounds(teapot.bounds(), start.fov_deg, 96.0f / 72.0f);
-    start.position = framed.position;
-    start.look_at = framed.look_at;
+    const glance::Camera start = framed_teapot();
     const std::string in_process = path("in-process.pfm"), flag = path("flag.pfm");
     ASSERT_EQ(run(start, {{30, 40, 70, 28}}, in_process), 0);
     const RunResult r = view("teapot --size 96x72 --spp 1 --drag 30,40,70,28 --frames 3 --screenshot '" + flag + "' -q");
