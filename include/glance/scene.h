@@ -177,7 +177,11 @@ inline constexpr double kMaxSceneCoordinate = 1e18;
 GLANCE_API void check_camera_placement(const Camera& camera, const Bounds& bounds);
 
 /// A camera on +Z of the model's bounding sphere looking toward −Z, at a distance that frames
-/// the sphere in both the vertical fov and the horizontal fov of the given aspect (width/height).
-GLANCE_API Camera frame_bounds(const Bounds& bounds, float fov_deg, float aspect);
+/// the sphere in both the vertical fov and the horizontal fov of the given aspect (width/height);
+/// with an up vector (nearly) along Z, where +Z would look along it, in front of the model as
+/// Blender's front view stands for Z up (on −Y for +Z). The camera's up is `up`.
+GLANCE_API Camera frame_bounds(const Bounds& bounds, float fov_deg, float aspect, glm::vec3 up = {0.0f, 1.0f, 0.0f});
+/// Where frame_bounds stands, seen from the model's centre: +Z, or the front for an up near Z.
+GLANCE_API glm::vec3 framing_direction(glm::vec3 up);
 
 } // namespace glance

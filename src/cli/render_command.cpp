@@ -101,16 +101,6 @@ void add_render_options(CLI::App& cmd, RenderArgs& a, OptionSet set) {
     }
 }
 
-namespace {
-// Where the framing camera stands, seen from the model: +Z, as every default view of glance, unless
-// --up is (nearly) Z; then in front of it as Blender's front view is for Z up (-Y for +Z).
-glm::vec3 framing_direction(glm::vec3 up) {
-    const glm::vec3 u = glm::normalize(up);
-    if (std::abs(u.z) < 0.9f) return {0.0f, 0.0f, 1.0f};
-    return -glm::normalize(glm::cross(u, glm::vec3(1.0f, 0.0f, 0.0f)));
-}
-
-} // namespace
 
 RenderJob parse_render_args(const RenderArgs& a) {
     if (a.model == "-" && a.env == "-") throw Error("the model and --env: only one of them can be read from standard input");
@@ -145,7 +135,7 @@ RenderJob parse_render_args(const RenderArgs& a) {
     if (a.camera_pos && a.look_at) {
         s.camera.position = parse_vec3(*a.camera_pos, "--camera-pos");
         s.camera.look_at = parse_vec3(*a.look_at, "--look-at");
-    } else if (std::isfinite(glm::length(s.camera.up)) && glm::length(s.camera.up) > 0.0f) {
+    } else {
         s.camera.position = s.camera.look_at + framing_direction(s.camera.up);
     }
     job.range = parse_env_range(a.env_range);
@@ -235,8 +225,7 @@ std::string place_camera(ValidSettings& settings, const RenderJob& job, const Sc
     }
     const Film& film = settings.get().film;
     Camera cam = settings.get().camera;
-    Camera framed = frame_bounds(scene.bounds(), cam.fov_deg, float(film.width) / float(film.height));
-    framed.position = framed.look_at + framing_direction(cam.up) * glm::length(framed.position - framed.look_at);
+    const Camera framed = frame_bounds(scene.bounds(), cam.fov_deg, float(film.width) / float(film.height), cam.up);
     cam.position = job.camera_pos.value_or(framed.position);
     cam.look_at = job.look_at.value_or(framed.look_at);
     try {

@@ -74,16 +74,25 @@ void check_camera_placement(const Camera& cam, const Bounds& bounds) {
     check(cam.look_at, "look-at");
 }
 
-Camera frame_bounds(const Bounds& bounds, float fov_deg, float aspect) {
+glm::vec3 framing_direction(glm::vec3 up) {
+    const float length = glm::length(up);
+    if (!(length > 0.0f) || !std::isfinite(length)) return {0.0f, 0.0f, 1.0f}; // Camera::validate says why
+    const glm::vec3 u = up / length;
+    if (std::abs(u.z) < 0.9f) return {0.0f, 0.0f, 1.0f};
+    return -glm::normalize(glm::cross(u, glm::vec3(1.0f, 0.0f, 0.0f)));
+}
+
+Camera frame_bounds(const Bounds& bounds, float fov_deg, float aspect, glm::vec3 up) {
     Camera cam;
     cam.fov_deg = fov_deg;
+    cam.up = up;
     const float r = std::max(bounds.radius(), 1e-6f);
     const float half_v = radians(0.5f * fov_deg);
     const float half_h = std::atan(std::tan(half_v) * aspect);
     const float half = std::min(half_v, half_h);
     const float distance = 1.05f * r / std::sin(half); // 5% margin around the sphere
     cam.look_at = bounds.center();
-    cam.position = cam.look_at + glm::vec3(0.0f, 0.0f, distance);
+    cam.position = cam.look_at + framing_direction(up) * distance;
     return cam;
 }
 

@@ -441,7 +441,8 @@ void Viewer::set_panel(int index) {
 
 void Viewer::frame_model() {
     const Camera framed = frame_bounds(job_.scene.bounds(), settings_.camera.fov_deg,
-                                       float(settings_.film.width) / float(std::max(settings_.film.height, 1)));
+                                       float(settings_.film.width) / float(std::max(settings_.film.height, 1)),
+                                       settings_.camera.up);
     Camera c = settings_.camera;
     c.position = framed.position;
     c.look_at = framed.look_at;
@@ -501,12 +502,13 @@ void Viewer::load_dropped(const std::string& path) {
             // Framed afresh: the camera render places by default for it.
             RenderSettings next = settings_;
             const Camera framed = frame_bounds(scene.bounds(), next.camera.fov_deg,
-                                               float(next.film.width) / float(std::max(next.film.height, 1)));
+                                               float(next.film.width) / float(std::max(next.film.height, 1)),
+                                               next.camera.up);
             next.camera.position = framed.position;
             next.camera.look_at = framed.look_at;
             orbit_ = orbit_of(next.camera);
             orbit_used_ = false;
-            if (!commit(next, &scene, {}, path)) return;
+            if (!commit(next, &scene, {}, path)) return; // revert() restores the orbit
             job_.scene = std::move(scene);
             job_.model_name = path;
         } else if (is_map_file(ext)) {

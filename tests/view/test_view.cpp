@@ -383,6 +383,18 @@ TEST_F(ViewInProcess, TheDragFlagIsTheSameDrag) {
     EXPECT_NE(bad.err.find("--drag: '1,2,3' must be X0,Y0,X1,Y1"), std::string::npos) << bad.err;
 }
 
+// The review of issue 22: with --up along Z, F (frame) and a dropped model framed the camera on
+// +Z, along the up vector, and were refused. They frame where the up vector allows, as render does.
+TEST_F(View, AnyUpFramesAndTakesDrops) {
+    for (const std::string up : {"0,0,1", "0,0,-1", "1,0,0", "0,-1,0"}) {
+        const std::string shot = path("up.png");
+        const RunResult r = view("teapot --up " + up + " --size 64x48 --spp 1 --drop sphere --keys f --frames 3 --screenshot '" +
+                                 shot + "'");
+        EXPECT_EQ(r.status, 0) << up << ": " << r.err;
+        EXPECT_EQ(r.err.find("error"), std::string::npos) << up << ": " << r.err;
+    }
+}
+
 TEST_F(View, SharedDataBunnyUnderCity) {
     const std::string bunny = test::shared_data("mesh/bunny.obj"), city = test::shared_data("env/city.hdr");
     if (!std::filesystem::exists(bunny) || !std::filesystem::exists(city)) GTEST_SKIP() << "no ../shared/data";
