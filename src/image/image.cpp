@@ -3,6 +3,7 @@
 #include "formats.h"
 #include "glance/error.h"
 #include "glance/file_access.h"
+#include "io/memory.h"
 
 #include <stb_image_write.h>
 #include <tbb/blocked_range.h>
@@ -24,6 +25,12 @@ std::string image_size_problem(std::int64_t width, std::int64_t height, const Im
         return "image size " + size + " exceeds the limit of " + std::to_string(limits.max_side) + " pixels per side";
     if (width * height > limits.max_pixels)
         return "image size " + size + " exceeds the limit of " + std::to_string(limits.max_pixels) + " pixels";
+    // Within the limits, an image is still refused from its header when its float pixels alone
+    // (RGBA, the largest form any decoder makes) would not fit this machine's memory.
+    const double bytes = double(width) * double(height) * 4.0 * sizeof(float);
+    if (io::exceeds_memory(bytes))
+        return "image size " + size + " needs " + std::to_string(std::llround(bytes / (1 << 20))) +
+               " MiB of pixels, more than this machine's memory allows";
     return {};
 }
 

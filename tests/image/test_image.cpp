@@ -149,6 +149,21 @@ TEST(ImageBadInput, TruncatedRadianceHdrSaysWhere) {
     EXPECT_NE(test::error_of([&] { glance::load_image(dir / "xyze.hdr"); }).find("unsupported"), std::string::npos);
 }
 
+// Issue 22's review: within raised limits, an image whose pixels alone would not fit this
+// machine's memory is refused from its header (a 100-byte PFM declaring 2^21 x 2^20 pixels).
+TEST(ImageBadInput, AnImageLargerThanMemoryIsRefusedFromItsHeader) {
+    glance::ImageLimits raised;
+    raised.max_side = 1 << 22;
+    raised.max_pixels = std::int64_t(1) << 42;
+    const std::string problem = glance::image_size_problem(std::int64_t(1) << 21, std::int64_t(1) << 20, raised);
+    EXPECT_NE(problem.find("more than this machine's memory allows"), std::string::npos) << problem;
+    EXPECT_EQ(glance::image_size_problem(64, 64, raised), ""); // small images pass as before
+    test::ScratchDir dir;
+    test::write_bytes(dir / "vast.pfm", "PF\n2097152 1048576\n-1.0\n");
+    const std::string e = test::error_of([&] { glance::load_image(dir / "vast.pfm", raised); });
+    EXPECT_NE(e.find("vast.pfm: image size 2097152x1048576 needs"), std::string::npos) << e;
+}
+
 TEST(ImageBadInput, AbsurdSizesAreRefusedBeforeAllocation) {
     test::ScratchDir dir;
     test::write_bytes(dir / "huge.hdr", "#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 2000000000 +X 2000000000\n");
