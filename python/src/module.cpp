@@ -26,6 +26,8 @@
 #include "glance/scene.h"
 #include "glance/version.h"
 
+#include <pthread.h>
+
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -192,6 +194,28 @@ void check_not_an_input(const std::string& output) {
 /// its statics are destroyed.
 std::atomic<int> pending_loads{0};
 
+/// The workers a Ctrl-C left running, joined at exit (wait_for_loads) so that none outlives the
+/// library's static objects; a child made by fork() has none of them.
+struct AbandonedLoads {
+    std::mutex mutex;
+    std::vector<std::thread> threads;
+};
+AbandonedLoads& abandoned() {
+    static AbandonedLoads* a = [] {
+        auto* made = new AbandonedLoads; // never destroyed: the atfork handler may run at any time
+        pthread_atfork(nullptr, nullptr, [] {
+            // In the child the threads do not exist: their handles are dropped unjoined (leaked,
+            // as joining or detaching them there would name threads of the parent).
+            AbandonedLoads& self = abandoned();
+            new std::vector<std::thread>(std::move(self.threads));
+            self.threads.clear(); // moved from: empty it for certain
+            pending_loads = 0;
+        });
+        return made;
+    }();
+    return *a;
+}
+
 /// Runs load() on a thread of its own while this one waits without the GIL, taking it back
 /// every 50 ms to let Python see a signal: Ctrl-C raises KeyboardInterrupt at once. A load cannot
 /// be cancelled, so the worker is then left to finish alone: it owns its inputs (load is moved
@@ -205,9 +229,11 @@ template <class Result, class Load> Result load_on_worker(Load load) {
         std::exception_ptr failure;
     };
     auto state = std::make_shared<State>();
+    (void)abandoned(); // its fork handler installed before the first worker exists
     ++pending_loads;
+    std::thread worker;
     try {
-        std::thread([state, load = std::move(load)]() mutable {
+        worker = std::thread([state, load = std::move(load)]() mutable {
             std::optional<Result> result;
             std::exception_ptr failure;
             try {
@@ -224,12 +250,12 @@ template <class Result, class Load> Result load_on_worker(Load load) {
             state->finished.notify_all();
             state.reset(); // an abandoned result is freed here, before the count says it is done
             --pending_loads;
-        }).detach();
+        });
     } catch (...) {
         --pending_loads;
         throw;
     }
-    {
+    try {
         py::gil_scoped_release release;
         std::unique_lock<std::mutex> lock(state->mutex);
         while (!state->finished.wait_for(lock, std::chrono::milliseconds(50), [&] { return state->done; })) {
@@ -240,12 +266,20 @@ template <class Result, class Load> Result load_on_worker(Load load) {
             }
             lock.lock();
         }
+    } catch (...) {
+        // Interrupted: the worker finishes alone and is joined at exit.
+        AbandonedLoads& a = abandoned();
+        const std::lock_guard<std::mutex> lock(a.mutex);
+        a.threads.push_back(std::move(worker));
+        throw;
     }
+    worker.join(); // it has signalled done: only its last lines remain
     if (state->failure) std::rethrow_exception(state->failure);
     return std::move(*state->result);
 }
 
-/// At exit: waits for the loads a Ctrl-C left running (a second Ctrl-C stops waiting).
+/// At exit: waits for the loads a Ctrl-C left running (a second Ctrl-C stops waiting), then
+/// joins their threads, so that none is still running when the library's statics are destroyed.
 void wait_for_loads() {
     py::gil_scoped_release release;
     while (pending_loads > 0) {
@@ -253,6 +287,13 @@ void wait_for_loads() {
         py::gil_scoped_acquire acquire;
         if (PyErr_CheckSignals() != 0) throw py::error_already_set();
     }
+    AbandonedLoads& a = abandoned();
+    std::vector<std::thread> threads;
+    {
+        const std::lock_guard<std::mutex> lock(a.mutex);
+        threads.swap(a.threads);
+    }
+    for (std::thread& t : threads) t.join(); // each past its last use of the library
 }
 
 // ---- arrays in: any array numpy can make, read where it lies ------------------------------------

@@ -34,7 +34,10 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 DOCS = os.path.join(HERE, "..", "..", "docs", "PYTHON.md")
 MODELS = os.path.join(HERE, "..", "..", "examples", "models")
 
-FAST = settings(max_examples=30, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+# Derandomised (CI runs are reproducible) and without an example database (nothing is written
+# into the source tree).
+FAST = settings(max_examples=30, deadline=None, suppress_health_check=[HealthCheck.too_slow], derandomize=True,
+                database=None)
 ENV = glance.Environment.load("default")
 
 # ---- every function, its arguments' ranges ------------------------------------------------------
@@ -227,7 +230,7 @@ def test_lookup_reads_any_view(data):
     assert np.array_equal(env.lookup(dirs), env.lookup(np.ascontiguousarray(dirs)))
 
 
-@settings(max_examples=15, deadline=None)
+@settings(max_examples=15, deadline=None, derandomize=True, database=None)
 @given(data=st.data())
 def test_write_image_reads_any_view(data):
     h, w = data.draw(st.integers(1, 5)), data.draw(st.integers(1, 5))
@@ -276,7 +279,7 @@ ANY = st.floats(allow_nan=True, allow_infinity=True) | st.sampled_from(
 
 
 @pytest.mark.parametrize("name", sorted(FORMS))
-@settings(max_examples=60, deadline=None)
+@settings(max_examples=60, deadline=None, derandomize=True, database=None)
 @given(data=st.data())
 def test_every_form_raises_or_returns_a_value_in_range(name, data):
     call, kinds, (lo, hi) = FORMS[name]
@@ -301,7 +304,7 @@ def test_every_form_raises_or_returns_a_value_in_range(name, data):
         assert np.all((r >= lo) & (r <= hi)), (name, values, r)
 
 
-@settings(max_examples=80, deadline=None)
+@settings(max_examples=80, deadline=None, derandomize=True, database=None)
 @given(model=st.sampled_from(["exact", "cook-torrance", "schlick", "schlick:0.8", "conductor", "f82-tint", "constant:0.3"]),
        cos=ANY, surface=st.sampled_from(["ior", "f0", "ior+k", "material"]), a=ANY, b=ANY)
 def test_reflectance_raises_or_returns_a_reflectance(model, cos, surface, a, b):
@@ -508,22 +511,51 @@ def test_ctrl_c_interrupts_a_load_within_a_second(kind):
             write_big_obj(path, 10_000_000)
         else:
             write_big_pfm(path, 4096, 2048)
+        # The time is measured from the signal itself, not from a timer that a loaded machine may
+        # start late; the signal comes 50 ms into a load that takes far longer.
         code = ("import glance, os, signal, threading, time\n"
-                "threading.Timer(0.2, lambda: os.kill(os.getpid(), signal.SIGINT)).start()\n"
-                "t = time.monotonic()\n"
+                "sent = []\n"
+                "def fire():\n"
+                "    sent.append(time.monotonic())\n"
+                "    os.kill(os.getpid(), signal.SIGINT)\n"
+                "threading.Timer(0.05, fire).start()\n"
                 "try:\n"
                 "    glance.%s.load(%r)\n"
-                "    print('finished after %%.2f s' %% (time.monotonic() - t))\n"
+                "    print('finished, %%d signals sent' %% len(sent))\n"
                 "except KeyboardInterrupt:\n"
-                "    print('interrupted after %%.2f s' %% (time.monotonic() - t))\n"
+                "    print('interrupted after %%.2f s' %% (time.monotonic() - sent[0]))\n"
                 "print(glance.Scene.load('sphere').spheres, glance.render(glance.Scene.load('sphere'),\n"
                 "      glance.Environment.load('default'), size=(8, 8), spp=1).shape)\n" % (kind, path))
         r = run_child(code)
         assert r.returncode == 0, r.stderr
         lines = r.stdout.splitlines()
         assert lines[0].startswith("interrupted"), r.stdout + r.stderr
-        assert float(lines[0].split()[2]) < 1.0  # 0.2 s to the signal, then at most 50 ms
+        assert float(lines[0].split()[2]) < 1.0  # polled every 50 ms: well within a second of the signal
         assert lines[1] == "1 (8, 8, 3)"
+
+
+def test_an_abandoned_load_is_joined_at_exit_and_a_forked_child_does_not_wait_for_it():
+    # The review of issue 22: the abandoned worker must be joined before the library's statics
+    # go (the parent waits for it), and a child made by fork() has no such thread to wait for.
+    with tempfile.TemporaryDirectory() as d:
+        path = os.path.join(d, "big.obj")
+        write_big_obj(path, 10_000_000)
+        code = ("import glance, os, signal, threading, time\n"
+                "threading.Timer(0.05, lambda: os.kill(os.getpid(), signal.SIGINT)).start()\n"
+                "try:\n"
+                "    glance.Scene.load(%r)\n"
+                "except KeyboardInterrupt:\n"
+                "    pass\n"
+                "pid = os.fork()\n"
+                "if pid == 0:\n"
+                "    t = time.monotonic()\n"
+                "    import atexit; atexit._run_exitfuncs()\n"
+                "    os._exit(0 if time.monotonic() - t < 0.5 else 3)\n"
+                "_, status = os.waitpid(pid, 0)\n"
+                "print('child', os.waitstatus_to_exitcode(status))\n" % path)
+        r = run_child(code)
+        assert r.returncode == 0, r.stderr
+        assert r.stdout.strip() == "child 0", r.stdout + r.stderr
 
 
 # ---- item 7: an output never replaces an input --------------------------------------------------
