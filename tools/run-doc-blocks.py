@@ -109,6 +109,9 @@ def main(argv):
         python_shared = any(needs_shared(t) for _, lang, t, r in found if lang == "python" and r is None)
         for line, lang, text, reason in found:
             if lang not in ("sh", "python"):
+                # A command in a block of another kind would be skipped without a word.
+                if any(re.match(r"\s*(\$\s*)?((glance|python3?|cmake|ctest)(\s|$)|tools/)", l) for l in text.split("\n")):
+                    raise SystemExit(f"{rel}:{line}: a command in a ```{lang} block: tag it sh (or python) so that it runs")
                 continue
             where = f"{rel}:{line}"
             if reason is not None:

@@ -175,11 +175,13 @@ TEST(NamedInputs, AnAllocationThatFailsNamesTheFile) {
     for (int i = 0; i < 3 * w; ++i) row.append(reinterpret_cast<const char*>(&one), 4);
     for (int y = 0; y < h; ++y) pfm += row;
     test::write_bytes(d / "big.pfm", pfm); // 100 MB: 400 MB of address space cannot read, decode and analyse it
-    const std::string limit = "ulimit -v 400000 && ";
-    const auto ok = shell(limit + kGlance + " render sphere --size 8x8 -q -o small.png", d);
+    // One thread and one malloc arena: the address space glance takes for itself then does not
+    // grow with the machine's cores.
+    const std::string limit = "ulimit -v 400000 && MALLOC_ARENA_MAX=1 ";
+    const auto ok = shell(limit + kGlance + " render sphere --size 8x8 --threads 1 -q -o small.png", d);
     ASSERT_EQ(ok.status, 0) << "the limit itself is too tight here: " << ok.err;
-    for (const std::string& cmd : {kGlance + " render sphere --env big.pfm --size 8x8 -q -o out.png",
-                                   kGlance + " compare sphere --env big.pfm --size 8x8 -q -o out.png"}) {
+    for (const std::string& cmd : {kGlance + " render sphere --env big.pfm --size 8x8 --threads 1 -q -o out.png",
+                                   kGlance + " compare sphere --env big.pfm --size 8x8 --threads 1 -q -o out.png"}) {
         const auto r = shell(limit + cmd + " > /dev/null", d);
         EXPECT_EQ(r.status, 1) << cmd << ": " << r.err;
         EXPECT_NE(r.err.find("big.pfm: not enough memory"), std::string::npos) << cmd << ": " << r.err;
