@@ -89,7 +89,7 @@ def scratch(source, build, shared):
 
 
 def main(argv):
-    args = [a for a in argv[1:] if not a.startswith("--")]
+    args = [a for a in argv[1:] if a and not a.startswith("--")]  # ctest passes an empty one for no --shared
     if len(args) != 2:
         raise SystemExit(__doc__)
     source, build = (os.path.abspath(a) for a in args)
