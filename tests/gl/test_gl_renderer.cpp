@@ -20,6 +20,7 @@
 #include <chrono>
 #include <cstdio>
 #include <functional>
+#include <cstdlib>
 #include <map>
 #include <memory>
 #include <random>
@@ -261,9 +262,14 @@ TEST_F(GlRendererFailures, RandomSequencesOfGoodAndBadChanges) {
     std::vector<float> picture = r.resolve().pixels;
     ASSERT_EQ(picture, expected());
 
-    std::mt19937 random(20240522u);
+    // 36 steps from a fixed seed in every ctest; GLANCE_PROPERTY_STEPS and GLANCE_PROPERTY_SEED
+    // make the long runs docs/RELIABILITY.md reports.
+    const char* steps_env = std::getenv("GLANCE_PROPERTY_STEPS");
+    const char* seed_env = std::getenv("GLANCE_PROPERTY_SEED");
+    const int steps = steps_env ? std::atoi(steps_env) : 36;
+    std::mt19937 random(seed_env ? unsigned(std::strtoul(seed_env, nullptr, 10)) : 20240522u);
     int good = 0, bad = 0;
-    for (int step = 0; step < 36; ++step) {
+    for (int step = 0; step < steps; ++step) {
         const int call = int(random() % 3);
         const bool refused_call = random() % 3 == 0;
         std::string what;

@@ -35,9 +35,12 @@ DOCS = os.path.join(HERE, "..", "..", "docs", "PYTHON.md")
 MODELS = os.path.join(HERE, "..", "..", "examples", "models")
 
 # Derandomised (CI runs are reproducible) and without an example database (nothing is written
-# into the source tree).
-FAST = settings(max_examples=30, deadline=None, suppress_health_check=[HealthCheck.too_slow], derandomize=True,
-                database=None)
+# into the source tree). GLANCE_HYPOTHESIS_SCALE=N multiplies every example count and draws them
+# at random: the long runs docs/RELIABILITY.md reports.
+SCALE = int(os.environ.get("GLANCE_HYPOTHESIS_SCALE", "1"))
+DERANDOMIZE = SCALE == 1
+FAST = settings(max_examples=30 * SCALE, deadline=None, suppress_health_check=[HealthCheck.too_slow],
+                derandomize=DERANDOMIZE, database=None)
 ENV = glance.Environment.load("default")
 
 # ---- every function, its arguments' ranges ------------------------------------------------------
@@ -230,7 +233,7 @@ def test_lookup_reads_any_view(data):
     assert np.array_equal(env.lookup(dirs), env.lookup(np.ascontiguousarray(dirs)))
 
 
-@settings(max_examples=15, deadline=None, derandomize=True, database=None)
+@settings(max_examples=15 * SCALE, deadline=None, derandomize=DERANDOMIZE, database=None)
 @given(data=st.data())
 def test_write_image_reads_any_view(data):
     h, w = data.draw(st.integers(1, 5)), data.draw(st.integers(1, 5))
@@ -279,7 +282,7 @@ ANY = st.floats(allow_nan=True, allow_infinity=True) | st.sampled_from(
 
 
 @pytest.mark.parametrize("name", sorted(FORMS))
-@settings(max_examples=60, deadline=None, derandomize=True, database=None)
+@settings(max_examples=60 * SCALE, deadline=None, derandomize=DERANDOMIZE, database=None)
 @given(data=st.data())
 def test_every_form_raises_or_returns_a_value_in_range(name, data):
     call, kinds, (lo, hi) = FORMS[name]
@@ -304,7 +307,7 @@ def test_every_form_raises_or_returns_a_value_in_range(name, data):
         assert np.all((r >= lo) & (r <= hi)), (name, values, r)
 
 
-@settings(max_examples=80, deadline=None, derandomize=True, database=None)
+@settings(max_examples=80 * SCALE, deadline=None, derandomize=DERANDOMIZE, database=None)
 @given(model=st.sampled_from(["exact", "cook-torrance", "schlick", "schlick:0.8", "conductor", "f82-tint", "constant:0.3"]),
        cos=ANY, surface=st.sampled_from(["ior", "f0", "ior+k", "material"]), a=ANY, b=ANY)
 def test_reflectance_raises_or_returns_a_reflectance(model, cos, surface, a, b):
