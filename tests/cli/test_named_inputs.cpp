@@ -82,6 +82,24 @@ TEST(NamedInputs, AnOutputIsNeverAFileTheModelNamed) {
     }
     EXPECT_EQ(test::read_bytes(d / "tex.png"), tex);
     EXPECT_EQ(test::read_bytes(d / "img.png"), img);
+    // The class, not the examples: every image a model names, by every name that reaches it
+    // (itself, ./, a path through a folder link, an absolute path), from every command that
+    // writes one.
+    fs::create_directory(d / "sub");
+    fs::create_directory_symlink(d.path, fs::path(d / "sub") / "up");
+    for (const std::string model : {"m.obj", "g.gltf"}) {
+        const std::string named = model == "m.obj" ? "tex.png" : "img.png";
+        for (const std::string& alias : {named, "./" + named, "sub/up/" + named, d / named}) {
+            for (const std::string command : {"render", "compare"}) {
+                const std::string args = command + " " + model + " -o '" + alias + "' --size 8x8 --spp 1 -q";
+                const auto r = test::run_glance(args, d.path.string());
+                EXPECT_EQ(r.status, 1) << args << ": " << r.err;
+                EXPECT_NE(r.err.find("is the same file as the input"), std::string::npos) << args << ": " << r.err;
+            }
+        }
+    }
+    EXPECT_EQ(test::read_bytes(d / "tex.png"), tex);
+    EXPECT_EQ(test::read_bytes(d / "img.png"), img);
     // A file beside them that the model does not name is written as before.
     const auto ok = test::run_glance("render m.obj --size 16x16 --spp 1 -q -o other.png", d.path.string());
     EXPECT_EQ(ok.status, 0) << ok.err;
