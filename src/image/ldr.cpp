@@ -44,11 +44,18 @@ struct PngReader {
         png.version = PNG_IMAGE_VERSION;
         if (!png_image_begin_read_from_memory(&png, bytes.data(), bytes.size()))
             throw Error(path + ": corrupt PNG (" + png.message + ")");
-        check_image_size(path, png.width, png.height, limits);
-        const std::uint64_t least = (std::uint64_t(png.width) / 8 + 1) * png.height / 1032;
-        if (bytes.size() < least)
-            throw Error(path + ": truncated PNG: " + std::to_string(png.width) + "x" + std::to_string(png.height) +
-                        " pixels need at least " + std::to_string(least) + " bytes, the file has " + std::to_string(bytes.size()));
+        // A refusal below leaves the constructor, so the destructor will not free libpng's state.
+        try {
+            check_image_size(path, png.width, png.height, limits);
+            const std::uint64_t least = (std::uint64_t(png.width) / 8 + 1) * png.height / 1032;
+            if (bytes.size() < least)
+                throw Error(path + ": truncated PNG: " + std::to_string(png.width) + "x" + std::to_string(png.height) +
+                            " pixels need at least " + std::to_string(least) + " bytes, the file has " +
+                            std::to_string(bytes.size()));
+        } catch (...) {
+            png_image_free(&png);
+            throw;
+        }
     }
     ~PngReader() { png_image_free(&png); }
     PngReader(const PngReader&) = delete;
