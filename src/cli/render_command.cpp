@@ -101,7 +101,6 @@ void add_render_options(CLI::App& cmd, RenderArgs& a, OptionSet set) {
     }
 }
 
-
 RenderJob parse_render_args(const RenderArgs& a) {
     if (a.model == "-" && a.env == "-") throw Error("the model and --env: only one of them can be read from standard input");
     RenderJob job;
@@ -202,8 +201,7 @@ std::string place_camera(ValidSettings& settings, const RenderJob& job, const Sc
                 problem = "makes no image";
             } else {
                 try {
-                    ValidSettings sized = settings;
-                    sized.set_film_size(w, int(h));
+                    settings.set_film_size(w, int(h)); // checked first: a refused size changes nothing
                 } catch (const Error& e) {
                     problem = fmt::format("makes a {}x{:.0f} image: {}", w, h, e.problem().empty() ? e.what() : e.problem());
                 }
@@ -214,8 +212,6 @@ std::string place_camera(ValidSettings& settings, const RenderJob& job, const Sc
                 if (job.camera) throw Error("--camera: " + what);
                 warning = what + "; glance frames the model instead"; // a default that cannot make an image is skipped
                 placed = false;
-            } else {
-                settings.set_film_size(w, int(h));
             }
         }
         if (placed) {
