@@ -8,10 +8,16 @@
 # The set: the README gallery (glance.png, the two spheres, compare, the plots), glance compare
 # with every extra panel and with a metal, bench/render.sh's standard scene and its variants
 # (as .pfm, the exact float radiance, and as .png), every blend on a dielectric, an F0 and a
-# metal, rotation, shadows and backgrounds, and glance fresnel tables for every model.
+# metal, rotation, shadows and backgrounds, glance fresnel tables for every model, the polarizer,
+# every AOV layer, a glTF with materials, and the OpenGL backend on the same kinds of scene.
 set -euo pipefail
+repo=$(cd "$(dirname "$0")/.." && pwd)
 exe=$1 out=$2 data=${3:-$(cd "$(dirname "$0")/.." && pwd)/../shared/data}
 mkdir -p "$out"
+# Outputs are named relative to OUT_DIR: PNG and EXR files record their command line.
+case $exe in */*) exe=$(cd "$(dirname "$exe")" && pwd)/$(basename "$exe") ;; esac
+data=$(cd "$data" 2>/dev/null && pwd || echo "$data")
+cd "$out" && out=.
 g() { "$exe" "$@" --quiet; }
 # README gallery
 g render -o "$out/glance.png"
@@ -53,3 +59,27 @@ done
 "$exe" fresnel --material gold --steps 18 --format json >"$out/fresnel_gold.json"
 "$exe" fresnel --model conductor --ior 0.2 --k 3 --angles 0,45,80 --format csv >"$out/fresnel_conductor.csv"
 "$exe" fresnel --schlick-error --material all --format csv >"$out/schlick_error.csv"
+# the polarizer (CPU), the AOV layers, a glTF with its materials and camera
+g render sphere --size 96x96 --blend exact --polarizer 0 -o "$out/sphere_polarizer_0.pfm"
+g render teapot --size 96x96 --blend exact --polarizer 90 --material gold -o "$out/teapot_polarizer_90_gold.pfm"
+g render teapot --size 96x80 --blend exact --aov fresnel,fresnel_s,fresnel_p,mirror,blinn_phong,normal,position,depth,light_visibility,uv,material_id,alpha \
+  --shadows -o "$out/teapot_aov.exr"
+models=$repo/examples/models
+g render "$models/blender-style.gltf" --size 120x90 -o "$out/gltf_materials.pfm"
+g render "$models/blender-style.gltf" --size 120x90 --camera auto --blend exact --aov material_id,uv -o "$out/gltf_aov.exr"
+# the OpenGL backend (headless EGL on llvmpipe here): the same scenes where it takes them
+if "$exe" render sphere --size 8x8 --backend gl --quiet -o "$out/.gl-probe.pfm" 2>/dev/null; then
+  rm -f "$out/.gl-probe.pfm"
+  g render --backend gl -o "$out/gl_glance.pfm"
+  g render --backend gl --spp 1 -o "$out/gl_glance_1spp.png"
+  for blend in constant:0.25 exact cook-torrance schlick schlick:0.7; do
+    g render sphere --backend gl --size 96x96 --blend "$blend" -o "$out/gl_sphere_$blend.pfm"
+  done
+  g render torus --backend gl --size 96x96 --blend conductor --material gold -o "$out/gl_torus_gold.pfm"
+  g render torus --backend gl --size 96x96 --blend f82-tint --material gold -o "$out/gl_torus_gold_f82.pfm"
+  g render sphere --backend gl --size 96x96 --blend exact --polarizer 30 -o "$out/gl_sphere_polarizer_30.pfm"
+  g render teapot --backend gl --size 96x96 --shadows --background transparent --tonemap reinhard -o "$out/gl_teapot_shadows.png"
+  g render "$models/blender-style.gltf" --backend gl --size 120x90 -o "$out/gl_gltf_materials.pfm"
+else
+  echo "compare-builds: no OpenGL (--backend gl failed); GL renders skipped" >&2
+fi
