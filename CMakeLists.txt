@@ -213,12 +213,13 @@ pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 set(IMGUI_BACKENDS /usr/share/doc/libimgui-dev/examples/backends)
 find_file(IMGUI_IMPL_GLFW imgui_impl_glfw.cpp PATHS ${IMGUI_BACKENDS} NO_DEFAULT_PATH REQUIRED)
 find_file(IMGUI_IMPL_OPENGL3 imgui_impl_opengl3.cpp PATHS ${IMGUI_BACKENDS} NO_DEFAULT_PATH REQUIRED)
-add_library(glance_view STATIC src/view/orbit.cpp src/view/app.cpp ${IMGUI_IMPL_GLFW} ${IMGUI_IMPL_OPENGL3})
+set(GLANCE_VIEW_SOURCES src/view/orbit.cpp src/view/state.cpp src/view/panel.cpp src/view/script.cpp src/view/app.cpp)
+add_library(glance_view STATIC ${GLANCE_VIEW_SOURCES} ${IMGUI_IMPL_GLFW} ${IMGUI_IMPL_OPENGL3})
 set_source_files_properties(${IMGUI_IMPL_GLFW} ${IMGUI_IMPL_OPENGL3} PROPERTIES COMPILE_OPTIONS "-w") # not glance's code
 set_source_files_properties(${IMGUI_IMPL_OPENGL3} PROPERTIES COMPILE_DEFINITIONS IMGUI_IMPL_OPENGL_LOADER_CUSTOM
   COMPILE_OPTIONS "-w;-include;epoxy/gl.h")
 target_include_directories(glance_view PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src PRIVATE ${IMGUI_INCLUDEDIR}/backends)
-set_source_files_properties(src/view/orbit.cpp src/view/app.cpp PROPERTIES COMPILE_OPTIONS "${GLANCE_WARNINGS}")
+set_source_files_properties(${GLANCE_VIEW_SOURCES} PROPERTIES COMPILE_OPTIONS "${GLANCE_WARNINGS}")
 target_link_libraries(glance_view PUBLIC glance glance_gl PRIVATE glfw PkgConfig::IMGUI PkgConfig::EPOXY fmt::fmt)
 target_link_libraries(glance_cli PUBLIC glance_view) # glance view
 install(TARGETS glance_gl EXPORT glanceTargets

@@ -1,0 +1,188 @@
+// The panel of panel.h: the frame time, the samples, the last message, and a widget for every
+// look parameter (docs/VIEWER.md, "The panel"). A widget edits the state's settings in place; the
+// frame's edits are committed together at the end (a refused one is reported and undone).
+#include "view/panel.h"
+
+#include "glance/error.h"
+#include "glance/fresnel.h"
+#include "glance/materials.h"
+#include "glance/note_panels.h"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <cstddef>
+#include <string>
+
+namespace glance::view {
+
+bool draw_panel(ViewState& state, const PanelStatus& status) {
+    if (!state.show_panel) return false;
+    RenderSettings& settings = state.settings();
+    WriteOptions& output = state.output();
+    PanelFields& fields = state.fields();
+    const Messages& message = state.messages;
+    bool screenshot = false;
+    ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowBgAlpha(0.85f);
+    ImGui::Begin("glance", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
+    ImGui::PushItemWidth(ImGui::GetFontSize() * 11.0f);
+    ImGui::Text("%.2f ms/frame (%.1f fps), %d/%d samples", status.frame_ms, status.frame_ms > 0.0 ? 1000.0 / status.frame_ms : 0.0,
+                status.passes, settings.film.spp);
+    ImGui::TextDisabled("%dx%d pixels", settings.film.width, settings.film.height);
+    if (!message.text.empty()) { // wrapped, so that a long path does not widen the panel
+        ImGui::PushTextWrapPos(ImGui::GetFontSize() * 24.0f);
+        ImGui::TextColored(message.is_error ? ImVec4(1.0f, 0.45f, 0.4f, 1.0f) : ImVec4(0.6f, 0.9f, 0.6f, 1.0f), "%s",
+                           message.text.c_str());
+        ImGui::PopTextWrapPos();
+    }
+
+    bool look = false, env = false, map = false;
+    Look& l = settings.look;
+    Material& m = l.material;
+    // The note's panels.
+    const auto panels = note_panels(m);
+    for (int i = 0; i < 4; ++i) {
+        if (i > 0) ImGui::SameLine();
+        if (ImGui::Button(panels[std::size_t(i)].label.substr(0, 3).c_str())) state.set_panel(i);
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s (key %d)", panels[std::size_t(i)].label.c_str(), i + 1);
+    }
+
+    if (ImGui::CollapsingHeader("Blend", ImGuiTreeNodeFlags_DefaultOpen)) {
+        const ModelInfo& info = model_info(l.fresnel.model);
+        if (ImGui::BeginCombo("Fresnel", std::string(info.label).c_str())) {
+            for (const ModelInfo& mi : fresnel_models()) {
+                if (!applies_to(mi.id, m.conductor.has_value())) continue;
+                if (ImGui::Selectable(std::string(mi.label).c_str(), mi.id == l.fresnel.model)) {
+                    l.fresnel = FresnelChoice{mi.id};
+                    if (!has_sp_split(mi.id)) l.polarizer_deg.reset(); // the filter needs s and p
+                    if (mi.parameter.required) l.fresnel = {mi.id, 1, {0.5, 0.5, 0.5}};
+                    look = true;
+                }
+                if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", std::string(mi.summary).c_str());
+            }
+            ImGui::EndCombo();
+        }
+        const ModelInfo& now = model_info(l.fresnel.model);
+        if (now.has_parameter()) {
+            bool given = l.fresnel.given > 0;
+            if (!now.parameter.required && ImGui::Checkbox(("set " + std::string(now.parameter.name)).c_str(), &given)) {
+                l.fresnel.given = given ? 1 : 0;
+                l.fresnel.values.fill(std::clamp(1.0, now.parameter.lo, now.parameter.hi));
+                look = true;
+            }
+            if (l.fresnel.given > 0) {
+                float v = float(l.fresnel.values[0]);
+                const float lo = float(now.parameter.lo), hi = float(std::min(now.parameter.hi, 10.0));
+                if (ImGui::SliderFloat(std::string(now.parameter.name).c_str(), &v, lo, hi)) {
+                    l.fresnel.given = 1;
+                    l.fresnel.values.fill(double(v));
+                    look = true;
+                }
+            }
+        }
+        const char* outputs[] = {"shaded", "F", "|Schlick - exact|"};
+        int aov = int(l.aov);
+        if (ImGui::Combo("output", &aov, outputs, 3)) {
+            l.aov = Aov(aov);
+            look = true;
+        }
+        // The note's polarizing filter (docs/FRESNEL.md): exact Fresnel's s and p parts.
+        bool filter = l.polarizer_deg.has_value();
+        if (ImGui::Checkbox("polarizing filter", &filter)) {
+            if (filter) {
+                l.polarizer_deg = 0.0f;
+                if (!has_sp_split(l.fresnel.model)) l.fresnel = FresnelChoice{FresnelModel::Exact};
+            } else {
+                l.polarizer_deg.reset();
+            }
+            look = true;
+        }
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("An ideal linear polarizer in front of the lens (switches to exact Fresnel)");
+        if (l.polarizer_deg) {
+            float deg = *l.polarizer_deg;
+            if (ImGui::SliderFloat("filter angle", &deg, -90.0f, 90.0f, "%.0f deg")) {
+                l.polarizer_deg = deg;
+                look = true;
+            }
+        }
+    }
+
+    if (ImGui::CollapsingHeader("Surface")) {
+        const char* modes[] = {"IOR", "F0", "named material"};
+        if (ImGui::Combo("index from", &fields.surface_mode, modes, 3)) {
+            if (fields.surface_mode == 0) { m.f0.reset(); m.conductor.reset(); }
+            if (fields.surface_mode == 1) { m.f0 = fresnel::f0_from_ior(m.ior); m.conductor.reset(); }
+            if (fields.surface_mode == 2) apply_named_material(m, optical_materials()[std::size_t(fields.material_index)].name);
+            look = true;
+        }
+        if (fields.surface_mode == 0) look |= ImGui::DragFloat("IOR (eta)", &m.ior, 0.005f, 0.01f, 100.0f, "%.3f", ImGuiSliderFlags_Logarithmic);
+        if (fields.surface_mode == 1) {
+            float f0 = m.f0.value_or(0.04f);
+            if (ImGui::SliderFloat("F0", &f0, 0.0f, 1.0f)) {
+                m.f0 = f0;
+                look = true;
+            }
+        }
+        if (fields.surface_mode == 2) {
+            const auto all = optical_materials();
+            if (ImGui::BeginCombo("material", std::string(all[std::size_t(fields.material_index)].name).c_str())) {
+                for (std::size_t i = 0; i < all.size(); ++i)
+                    if (ImGui::Selectable(std::string(all[i].name).c_str(), int(i) == fields.material_index)) {
+                        fields.material_index = int(i);
+                        apply_named_material(m, all[i].name);
+                        if (!applies_to(l.fresnel.model, m.conductor.has_value())) l.fresnel = FresnelChoice{FresnelModel::Schlick};
+                        look = true;
+                    }
+                ImGui::EndCombo();
+            }
+        }
+        look |= ImGui::ColorEdit3("kd (diffuse)", &m.diffuse.x);
+        look |= ImGui::ColorEdit3("ks (specular)", &m.specular.x);
+        look |= ImGui::SliderFloat("shininess", &m.shininess, 1.0f, 10000.0f, "%.1f", ImGuiSliderFlags_Logarithmic);
+    }
+
+    if (ImGui::CollapsingHeader("Environment and image")) {
+        int range = int(state.range());
+        if (ImGui::RadioButton("HDR map", &range, 0)) map = true;
+        ImGui::SameLine();
+        if (ImGui::RadioButton("8-bit map (image c)", &range, 1)) map = true;
+        state.range() = EnvRange(range);
+        env |= ImGui::SliderFloat("rotation", &state.rotate(), -180.0f, 180.0f, "%.1f deg");
+        ImGui::SliderFloat("exposure", &output.exposure, -10.0f, 10.0f, "%.2f stops");
+        const char* tones[] = {"none", "Reinhard", "ACES"};
+        int tone = int(output.tone_map);
+        if (ImGui::Combo("tone map", &tone, tones, 3)) output.tone_map = ToneMap(tone);
+        const char* backgrounds[] = {"environment", "colour", "transparent"};
+        if (ImGui::Combo("background", &fields.background_mode, backgrounds, 3)) {
+            settings.film.background.kind = Background::Kind(fields.background_mode);
+            look = true;
+        }
+        if (fields.background_mode == 1) look |= ImGui::ColorEdit3("colour", &settings.film.background.colour.x, ImGuiColorEditFlags_Float);
+        look |= ImGui::Checkbox("shadows (shadow map)", &l.shadows);
+        look |= ImGui::SliderInt("samples per pixel", &settings.film.spp, 1, 64);
+        if (ImGui::SliderFloat("field of view", &settings.camera.fov_deg, 5.0f, 120.0f, "%.1f deg")) look = true;
+    }
+
+    if (ImGui::CollapsingHeader("Camera and files")) {
+        const Camera& c = settings.camera;
+        ImGui::Text("--camera-pos %g,%g,%g", c.position.x, c.position.y, c.position.z);
+        ImGui::Text("--look-at %g,%g,%g", c.look_at.x, c.look_at.y, c.look_at.z);
+        ImGui::TextDisabled("%s", status.renderer.c_str());
+        ImGui::TextDisabled("model: %s", printable(state.model_name()).c_str());
+        ImGui::TextDisabled("map: %s", printable(state.env_name()).c_str());
+        if (ImGui::Button("screenshot (S)")) screenshot = true;
+        ImGui::TextDisabled("drag: orbit, right/shift-drag: pan, scroll: zoom, F frame, R reset,\n"
+                            "1-4 the note's panels, S screenshot, H hide this, Esc quit; drop files here");
+    }
+    ImGui::PopItemWidth();
+    ImGui::End();
+    if (map || env) {
+        (void)state.environment_changed(settings, map); // with the look's edits of this frame
+    } else if (look) {
+        state.look_changed();
+    }
+    return screenshot;
+}
+
+} // namespace glance::view
