@@ -4,7 +4,8 @@
 // (material libraries, mtl.cpp, read through the file policy of glance/file_access.h) and usemtl
 // (each run of faces with one o/g name and one material becomes a mesh). Everything else (s, l,
 // p, vw, curves, comments) is skipped unparsed. Polygons: quads split along the shorter valid
-// diagonal, larger ones (up to 256 corners) by ear clipping in the plane of Newell's normal.
+// diagonal, larger ones (up to 256 corners) by ear clipping in the plane of Newell's normal; both,
+// and the welding of corners into vertices, are polygon.h's.
 //
 // Materials (docs/MATERIALS.md): usemtl must name a material of the mtllib files, wherever mtllib
 // stands in the file, or the file is refused at that usemtl's line; in a file without mtllib,
@@ -16,6 +17,7 @@
 #include "glance/scene.h"
 #include "scene/mtl.h"
 #include "scene/obj.h"
+#include "scene/polygon.h"
 #include "scene/quote.h"
 #include "scene/texture.h"
 
@@ -598,174 +600,6 @@ class Parser {
     }
 };
 
-/// (position, texture coordinate, normal) -> mesh vertex, for one mesh at a time. The first
-/// (vt, vn) seen with a position sits in a slot indexed by the position (no hashing, local in
-/// memory); other pairs of that position go to an open-addressing table. Both are stamped per
-/// mesh, so nothing is cleared.
-class Welder {
-  public:
-    explicit Welder(std::size_t positions) : slots_(positions) {}
-    void next_mesh() {
-        ++stamp_;
-        live_ = 0;
-    }
-    /// The vertex of (v, vt, vn) in this mesh, or `fresh` after recording it as that vertex.
-    std::uint32_t find_or_add(std::uint32_t v, std::uint32_t vt, std::uint32_t vn, std::uint32_t fresh) {
-        Slot& s = slots_[v];
-        if (s.stamp != stamp_) {
-            s = {stamp_, vt, vn, fresh};
-            return fresh;
-        }
-        if (s.vt == vt && s.vn == vn) return s.id;
-        return find_or_add_other(v, std::uint64_t(vt) << 32 | vn, fresh);
-    }
-
-  private:
-    struct Slot {
-        std::uint32_t stamp = 0, vt = 0, vn = 0, id = 0;
-    };
-    struct Entry {
-        std::uint64_t attributes = 0; // vt << 32 | vn
-        std::uint32_t v = 0, id = 0, stamp = 0;
-    };
-    std::vector<Slot> slots_;
-    std::vector<Entry> table_; // size a power of two, at most half full of this mesh's entries
-    std::size_t live_ = 0;
-    std::uint32_t stamp_ = 0;
-
-    std::size_t home(std::uint32_t v, std::uint64_t attributes) const {
-        const std::uint64_t h = (attributes ^ (std::uint64_t(v) * 0xC2B2AE3D27D4EB4Full)) * 0x9E3779B97F4A7C15ull;
-        return std::size_t(h >> 32) & (table_.size() - 1);
-    }
-    std::uint32_t find_or_add_other(std::uint32_t v, std::uint64_t attributes, std::uint32_t fresh) {
-        if (2 * (live_ + 1) > table_.size()) grow();
-        for (std::size_t i = home(v, attributes);; i = (i + 1) & (table_.size() - 1)) {
-            Entry& e = table_[i];
-            if (e.stamp != stamp_) { // empty, or left by an earlier mesh
-                e = {attributes, v, fresh, stamp_};
-                ++live_;
-                return fresh;
-            }
-            if (e.v == v && e.attributes == attributes) return e.id;
-        }
-    }
-    void grow() {
-        std::vector<Entry> old = std::move(table_);
-        table_.assign(std::max<std::size_t>(64, old.size() * 2), Entry{});
-        for (const Entry& e : old)
-            if (e.stamp == stamp_) {
-                std::size_t i = home(e.v, e.attributes);
-                while (table_[i].stamp == stamp_) i = (i + 1) & (table_.size() - 1);
-                table_[i] = e;
-            }
-    }
-};
-
-/// Ear clipping of a polygon (up to kMaxPolygon corners) in the plane of its Newell normal: O(n^2)
-/// at worst, O(n) for a convex one. Cutting an ear changes the flags of only its two neighbours,
-/// and only reflex corners can lie inside an ear, so only they are tested. Scratch space is reused.
-class Triangulator {
-  public:
-    /// Local corner triples, counter-clockwise about the normal, into tris (n - 2 of them); false
-    /// when the polygon is degenerate (no normal, or no ear left to cut).
-    bool run(const std::vector<glm::vec3>& positions, const Corner* c, int n, std::vector<std::uint16_t>& tris) {
-        tris.clear();
-        const std::size_t size = std::size_t(n);
-        x_.resize(size);
-        y_.resize(size);
-        prev_.resize(size);
-        next_.resize(size);
-        reflex_.resize(size);
-        ear_.resize(size);
-        removed_.assign(size, 0);
-        glm::dvec3 normal(0.0);
-        const glm::dvec3 origin = positions[c[0].v];
-        for (int i = 0; i < n; ++i) { // Newell's normal, about the first corner for precision
-            const glm::dvec3 a = glm::dvec3(positions[c[i].v]) - origin;
-            const glm::dvec3 b = glm::dvec3(positions[c[(i + 1) % n].v]) - origin;
-            normal += glm::dvec3((a.y - b.y) * (a.z + b.z), (a.z - b.z) * (a.x + b.x), (a.x - b.x) * (a.y + b.y));
-        }
-        const double len = glm::length(normal);
-        if (!(len > 0.0) || !std::isfinite(len)) return false;
-        normal /= len;
-        const glm::dvec3 u = glm::normalize(glm::cross(normal, std::abs(normal.x) > 0.9 ? glm::dvec3(0, 1, 0) : glm::dvec3(1, 0, 0)));
-        const glm::dvec3 w = glm::cross(normal, u); // (u, w, normal) right-handed: the polygon winds counter-clockwise
-        for (int i = 0; i < n; ++i) {
-            const glm::dvec3 d = glm::dvec3(positions[c[i].v]) - origin;
-            x_[i] = glm::dot(d, u);
-            y_[i] = glm::dot(d, w);
-            prev_[i] = std::uint16_t((i + n - 1) % n);
-            next_[i] = std::uint16_t((i + 1) % n);
-        }
-        refresh(0, n);
-        int remaining = n, i = 1, scanned = 0, refreshes = 0; // from corner 1: a convex polygon becomes a fan from 0
-        while (remaining > 3) {
-            if (ear_[i]) {
-                const int a = prev_[i], b = next_[i];
-                tris.insert(tris.end(), {std::uint16_t(a), std::uint16_t(i), std::uint16_t(b)});
-                next_[a] = std::uint16_t(b);
-                prev_[b] = std::uint16_t(a);
-                removed_[i] = 1;
-                --remaining;
-                update_reflex(a);
-                update_reflex(b);
-                ear_[a] = is_ear(a);
-                ear_[b] = is_ear(b);
-                i = b;
-                scanned = 0;
-                continue;
-            }
-            i = next_[i];
-            if (++scanned >= remaining) { // no ear flagged: refresh all flags (at most twice), then give up
-                if (refreshes++ == 2) return false;
-                refresh(i, remaining);
-                scanned = 0;
-            }
-        }
-        tris.insert(tris.end(), {std::uint16_t(prev_[i]), std::uint16_t(i), std::uint16_t(next_[i])});
-        return true;
-    }
-
-  private:
-    std::vector<double> x_, y_;
-    std::vector<std::uint16_t> prev_, next_, reflex_list_; // reflex_list_: may hold stale entries
-    std::vector<char> reflex_, ear_, removed_;            // reflex: interior angle >= 180 degrees (collinear included)
-
-    double cross(int a, int b, int c) const {
-        return (x_[b] - x_[a]) * (y_[c] - y_[a]) - (y_[b] - y_[a]) * (x_[c] - x_[a]);
-    }
-    bool convex(int i) const { return cross(prev_[i], i, next_[i]) > 0.0; }
-    bool same_point(int a, int b) const { return x_[a] == x_[b] && y_[a] == y_[b]; }
-    void update_reflex(int i) {
-        const bool r = !convex(i);
-        if (r && !reflex_[i]) reflex_list_.push_back(std::uint16_t(i));
-        reflex_[i] = r;
-    }
-    /// All flags of the `count` corners from `first` on, from scratch.
-    void refresh(int first, int count) {
-        reflex_list_.clear();
-        for (int k = 0, j = first; k < count; ++k, j = next_[j]) {
-            reflex_[j] = !convex(j);
-            if (reflex_[j]) reflex_list_.push_back(std::uint16_t(j));
-        }
-        for (int k = 0, j = first; k < count; ++k, j = next_[j]) ear_[j] = is_ear(j);
-    }
-    /// Convex, and no reflex corner inside or on the triangle (prev, i, next) other than at its corners.
-    bool is_ear(int i) const {
-        if (reflex_[i]) return false;
-        const int a = prev_[i], b = next_[i];
-        const double x0 = std::min({x_[a], x_[i], x_[b]}), x1 = std::max({x_[a], x_[i], x_[b]});
-        const double y0 = std::min({y_[a], y_[i], y_[b]}), y1 = std::max({y_[a], y_[i], y_[b]});
-        for (const int j : reflex_list_) {
-            if (x_[j] < x0 || x_[j] > x1 || y_[j] < y0 || y_[j] > y1) continue; // outside the triangle's box
-            if (!reflex_[j] || removed_[j] || j == a || j == b) continue;
-            if (same_point(j, a) || same_point(j, i) || same_point(j, b)) continue;
-            if (cross(a, i, j) >= 0.0 && cross(i, b, j) >= 0.0 && cross(b, a, j) >= 0.0) return false;
-        }
-        return true;
-    }
-};
-
 /// The text cut after a '\n' at or past every chunk_bytes: each piece starts at a line's start,
 /// whatever the file's line ends (a '\n' ends "\r\n" too).
 std::vector<std::string_view> split_at_lines(std::string_view text, std::size_t chunk_bytes) {
@@ -897,9 +731,10 @@ std::vector<int> add_materials(const Parser& obj, const ReferencedFiles* files, 
 /// Pass 2: the parsed faces into meshes (welded per (v, vt, vn), polygons triangulated, normals
 /// checked or computed), each with its material.
 void build_meshes(const Parser& obj, const std::vector<int>& material_index, Scene& scene) {
-    Welder welder(obj.positions.size());
+    detail::VertexWelder welder(obj.positions.size());
     const bool file_has_uvs = !obj.texcoords.empty();
-    Triangulator triangulator;
+    detail::EarClipper clipper;
+    std::vector<glm::vec3> polygon; // a larger polygon's corners, for the clipper
     std::vector<std::uint16_t> tris;
     CornerReader corners(obj.corners);
     for (std::size_t s = 0; s < obj.shapes.size(); ++s) {
@@ -941,20 +776,16 @@ void build_meshes(const Parser& obj, const std::vector<int>& material_index, Sce
                 add(c[0]);
                 add(c[1]);
                 add(c[2]);
-            } else if (n == 4) {
-                // tinyobjloader's split, along the shorter diagonal, unless only the other one lies
-                // inside the quad (a concave quad)
-                const glm::vec3 p0 = obj.positions[c[0].v], p1 = obj.positions[c[1].v], p2 = obj.positions[c[2].v],
-                                p3 = obj.positions[c[3].v];
-                const glm::vec3 e02 = p2 - p0, e13 = p3 - p1;
-                bool split02 = glm::dot(e02, e02) < glm::dot(e13, e13);
-                const glm::vec3 normal = glm::cross(e02, e13);
-                const bool ok02 = glm::dot(glm::cross(p1 - p0, e02), normal) > 0.0f && glm::dot(glm::cross(e02, p3 - p0), normal) > 0.0f;
-                const bool ok13 = glm::dot(glm::cross(p1 - p0, p3 - p0), normal) > 0.0f && glm::dot(glm::cross(p2 - p1, e13), normal) > 0.0f;
-                if (split02 ? !ok02 && ok13 : !ok13 && ok02) split02 = !split02;
-                static constexpr int kSplit[2][6] = {{0, 1, 3, 1, 2, 3}, {0, 1, 2, 0, 2, 3}};
-                for (const int k : kSplit[split02]) add(c[k]);
-            } else if (triangulator.run(obj.positions, c, n, tris)) {
+                continue;
+            }
+            if (n == 4) {
+                const glm::vec3* p = obj.positions.data();
+                for (const int k : detail::quad_triangles(p[c[0].v], p[c[1].v], p[c[2].v], p[c[3].v])) add(c[k]);
+                continue;
+            }
+            polygon.resize(std::size_t(n));
+            for (int k = 0; k < n; ++k) polygon[std::size_t(k)] = obj.positions[c[k].v];
+            if (clipper.triangulate(polygon.data(), n, tris)) {
                 for (const std::uint16_t k : tris) add(c[k]);
             } else { // degenerate polygon: skipped, its n - 2 triangles counted
                 scene.report.degenerate_triangles += n - 2;
