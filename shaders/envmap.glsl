@@ -24,14 +24,6 @@ vec3 rotate_y(vec3 d, float cos_a, float sin_a) {
     return vec3(cos_a * d.x + sin_a * d.z, d.y, -sin_a * d.x + cos_a * d.z);
 }
 
-/// glance::direction_to_uv: the convention above with the built-in atan and acos. GLSL leaves
-/// atan(0, 0) undefined (at the poles); C++'s atan2(0, 0) = 0 is chosen there.
-vec2 direction_to_uv(vec3 d) {
-    float y = clamp(d.y, -1.0, 1.0);
-    float phi = d.x == 0.0 && d.z == 0.0 ? 0.0 : atan(d.z, d.x);
-    return vec2(0.5 + phi / (2.0 * kPi), acos(y) / kPi);
-}
-
 // atan(x) on [-1, 1]: odd minimax polynomial, |error| < 1e-5 rad (the classic 11th-order fit,
 // e.g. in N. Hughes' and in A. Fog's notes on fast math); extended to atan2 by octant folding.
 // As src/env/envmap.cpp, which the CPU lookup uses: the same polynomial on both sides, where
@@ -55,7 +47,8 @@ float fast_acos(float x) {
     return x < 0.0 ? kPi - r : r;
 }
 
-/// glance::direction_to_uv_fast: within 4e-6 of direction_to_uv in u and v.
+/// glance::direction_to_uv_fast: the convention above, within 4e-6 in u and v of the
+/// built-in atan and acos (glance::direction_to_uv).
 vec2 direction_to_uv_fast(vec3 d) { return vec2(0.5 + fast_atan2(d.z, d.x) / (2.0 * kPi), fast_acos(d.y) / kPi); }
 
 /// Environment::radiance: the bilinear lookup of the map at world direction world_dir, turned

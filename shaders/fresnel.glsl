@@ -116,13 +116,6 @@ float pow5(float x) {
     return x2 * x2 * x;
 }
 
-/// |cos_i| clamped to [0, 1] (fresnel.h's abs_cos; the Schlick forms take abs(clamp_cos(cos_i)),
-/// which differs only at -0, where 1 - c is 1 either way).
-float abs_cos(float cos_i) {
-    float c = clamp_cos(cos_i);
-    return select(c < 0.0, -c, c);
-}
-
 /// Schlick with edge control: F = F0 + (F90 - F0)(1 - c)^5, where F90 is the reflectance at
 /// 90 deg (Filament F_Schlick(f0, f90, VoH); three.js). Olano's note prints F0 + F90(1 - c)^5,
 /// which is the same only if its F90 means F90 - F0. c = |cos_i|.

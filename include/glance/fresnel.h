@@ -135,15 +135,6 @@ template <class T> constexpr T pow5(T x) {
     return x2 * x2 * x;
 }
 
-/// |cos_i| clamped to [0, 1]: the two Schlick forms of F0 alone are symmetric in the side the
-/// light arrives from (F0 is the same from both sides), and 1 − c must stay in [0, 1].
-/// −0 stays −0. (The Schlick forms take abs(clamp_cos(cos_i)), which differs only there, where
-/// 1 − c is 1 either way, and compiles to one instruction where this select does not.)
-template <class T> constexpr T abs_cos(T cos_i) {
-    const T c = clamp_cos(cos_i);
-    return select(c < T(0), -c, c);
-}
-
 /// Schlick with edge control: F = F0 + (F90 − F0)(1 − c)^5, where F90 is the reflectance at
 /// 90° (Filament F_Schlick(f0, f90, VoH); three.js). Olano's note prints F0 + F90(1 − c)^5,
 /// which is the same only if its F90 means F90 − F0. c = |cos_i|.

@@ -99,7 +99,6 @@ template <int N> void every_form_equals_the_scalar_one() {
         return select(fr::is_tir(c, eta), T(1), T(0));
     });
     expect_lanes_equal_scalar<N>("clamp_cos", [](auto c, auto, auto, auto, auto) { return fr::clamp_cos(c); });
-    expect_lanes_equal_scalar<N>("abs_cos", [](auto c, auto, auto, auto, auto) { return fr::abs_cos(c); });
     expect_lanes_equal_scalar<N>("pow5", [](auto c, auto, auto, auto, auto) { return fr::pow5(c); });
     expect_lanes_equal_scalar<N>("refracted_cos",
                                  [](auto c, auto eta, auto, auto, auto) { return fr::refracted_cos(c, eta); });

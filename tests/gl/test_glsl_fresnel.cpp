@@ -101,8 +101,8 @@ const Form kForms[] = {
      "vec4(schlick(f0, c), schlick(f0, param, c), schlick_dielectric(c, eta), schlick_dielectric(c, eta, param))"},
     {{"conductor_sp.s", "conductor_sp.p", "conductor", "conductor_f0"},
      "sp2(conductor_sp(c, eta, k), conductor(c, eta, k), conductor_f0(eta, k))"},
-    {{"f82_tint", "f82_dip", "f82_weight", "abs_cos"},
-     "vec4(f82_tint(f0, param, c), f82_dip(c), f82_weight(f0, param), abs_cos(c))"},
+    {{"f82_tint", "f82_dip", "f82_weight", ""},
+     "vec4(f82_tint(f0, param, c), f82_dip(c), f82_weight(f0, param), 0.0)"},
     {{"reflectance(constant)", "reflectance_sp(constant).s", "reflectance_sp(constant).p", ""},
      "f_sp(reflectance(FRESNEL_MODEL_CONSTANT, param, s, c), reflectance_sp(FRESNEL_MODEL_CONSTANT, param, s, c))"},
     {{"reflectance(exact)", "reflectance_sp(exact).s", "reflectance_sp(exact).p", ""},
@@ -135,7 +135,7 @@ template <class T> std::array<T, 4> evaluate(int form, T c, const ChannelInterfa
     case 2: return sp2(fr::dielectric_sp(c, T(1.333f), eta), fr::dielectric(c, T(1.333f), eta), fr::ior_from_f0(f0));
     case 3: return {fr::schlick(f0, c), fr::schlick(f0, param, c), fr::schlick_dielectric(c, eta), fr::schlick_dielectric(c, eta, param)};
     case 4: return sp2(fr::conductor_sp(c, eta, k), fr::conductor(c, eta, k), fr::conductor_f0(eta, k));
-    case 5: return {fr::f82_tint(f0, param, c), fr::f82_dip(c), fr::f82_weight(f0, param), fr::abs_cos(c)};
+    case 5: return {fr::f82_tint(f0, param, c), fr::f82_dip(c), fr::f82_weight(f0, param), T(0)};
     case 6: return model(FresnelModel::Constant);
     case 7: return model(FresnelModel::Exact);
     case 8: return model(FresnelModel::CookTorrance);
