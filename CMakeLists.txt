@@ -78,6 +78,8 @@ add_library(glance_objects OBJECT
   src/env/default_env.cpp
   src/scene/mesh.cpp
   src/scene/obj.cpp
+  src/scene/obj_parser.cpp
+  src/scene/obj_pieces.cpp
   src/scene/polygon.cpp
   src/scene/mtl.cpp
   src/scene/texture.cpp
