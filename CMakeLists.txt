@@ -80,6 +80,7 @@ add_library(glance_objects OBJECT
   src/scene/obj.cpp
   src/scene/obj_parser.cpp
   src/scene/obj_pieces.cpp
+  src/scene/obj_build.cpp
   src/scene/polygon.cpp
   src/scene/mtl.cpp
   src/scene/texture.cpp
