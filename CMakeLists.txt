@@ -166,21 +166,45 @@ target_compile_options(glance_program PRIVATE ${GLANCE_WARNINGS})
 target_link_libraries(glance_program PRIVATE glance_cli)
 
 # The OpenGL backend (include/glance/gl.h, docs/GL.md): OpenGL 3.3 core through libepoxy,
-# headless through EGL, with the files of shaders/ built in (src/gl/embed_shaders.cmake).
+# headless through EGL, with the files of shaders/ (the take-away GLSL) and shaders/gl/ (the
+# backend's stages) built in (src/gl/embed_shaders.cmake).
 pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
-set(GLANCE_GL_SHADERS version_330.glsl fresnel.glsl envmap.glsl shading.glsl render.glsl render_mesh.vert
-    render_mesh.frag render_sphere.frag render_background.frag render_fullscreen.vert render_shade.frag
-    shadow_depth.frag shadow_sphere.frag tonemap.glsl present.frag)
-list(TRANSFORM GLANCE_GL_SHADERS PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/shaders/ OUTPUT_VARIABLE GLANCE_GL_SHADER_PATHS)
+# The GLSL headers of the ids and array sizes shared with the C++ (FRESNEL_MODEL_*, TONE_MAP_*,
+# AOV_*, ...), printed at build time from the C++'s enums by a host program: no number is
+# written on both sides. A cross build runs it through CMAKE_CROSSCOMPILING_EMULATOR.
+add_executable(glance_glsl_constants src/gl/glsl_constants.cpp)
+target_include_directories(glance_glsl_constants PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_compile_options(glance_glsl_constants PRIVATE ${GLANCE_WARNINGS})
+target_link_libraries(glance_glsl_constants PRIVATE glance) # fresnel_models(): the registry's names
+set(GLANCE_GLSL_GENERATED ${CMAKE_CURRENT_BINARY_DIR}/shaders)
+add_custom_command(OUTPUT ${GLANCE_GLSL_GENERATED}/constants.glsl ${GLANCE_GLSL_GENERATED}/gl/constants.glsl
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${GLANCE_GLSL_GENERATED}/gl
+  COMMAND glance_glsl_constants library > ${GLANCE_GLSL_GENERATED}/constants.glsl
+  COMMAND glance_glsl_constants backend > ${GLANCE_GLSL_GENERATED}/gl/constants.glsl
+  DEPENDS glance_glsl_constants
+  COMMENT "Printing the GLSL constants from the C++" VERBATIM)
+set(GLANCE_GL_SHADERS version_330.glsl constants.glsl fresnel.glsl envmap.glsl shading.glsl tonemap.glsl
+    gl/constants.glsl gl/render.glsl gl/render_mesh.vert gl/render_mesh.frag gl/render_sphere.frag
+    gl/render_background.frag gl/render_fullscreen.vert gl/render_shade.frag gl/shadow_depth.frag
+    gl/shadow_sphere.frag gl/present.frag)
+set(GLANCE_GL_SHADER_PATHS "")
+foreach(f IN LISTS GLANCE_GL_SHADERS)
+  if(f MATCHES "constants\\.glsl$")
+    list(APPEND GLANCE_GL_SHADER_PATHS ${GLANCE_GLSL_GENERATED}/${f})
+  else()
+    list(APPEND GLANCE_GL_SHADER_PATHS ${CMAKE_CURRENT_SOURCE_DIR}/shaders/${f})
+  endif()
+endforeach()
 add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/gl/embedded_shaders.cpp
-  COMMAND ${CMAKE_COMMAND} -DSHADER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/shaders
+  COMMAND ${CMAKE_COMMAND} -DSHADER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/shaders -DGENERATED_DIR=${GLANCE_GLSL_GENERATED}
     -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/gl/embedded_shaders.cpp "-DFILES=${GLANCE_GL_SHADERS}"
     -P ${CMAKE_CURRENT_SOURCE_DIR}/src/gl/embed_shaders.cmake
   DEPENDS ${GLANCE_GL_SHADER_PATHS} ${CMAKE_CURRENT_SOURCE_DIR}/src/gl/embed_shaders.cmake
   COMMENT "Embedding shaders/ in glance_gl" VERBATIM)
 # Compiled once, as libglance's objects are: libglance_gl.so, and glance_gl_internal, a static
 # copy for the tests that reach its internals (src/gl/context.h).
-add_library(glance_gl_objects OBJECT src/gl/context.cpp src/gl/objects.cpp src/gl/renderer.cpp src/gl/render_gl.cpp
+add_library(glance_gl_objects OBJECT src/gl/context.cpp src/gl/objects.cpp src/gl/allocation.cpp src/gl/camera.cpp
+  src/gl/scene.cpp src/gl/targets.cpp src/gl/programs.cpp src/gl/passes.cpp src/gl/renderer.cpp src/gl/render_gl.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/gl/embedded_shaders.cpp)
 set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/gl/embedded_shaders.cpp PROPERTIES
   COMPILE_OPTIONS -Wno-overlength-strings) # the shader files, one literal each
@@ -254,7 +278,9 @@ install(FILES packaging/glance.bash-completion DESTINATION ${CMAKE_INSTALL_DATAD
         RENAME glance)
 install(DIRECTORY include/glance DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/include/glance/version.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/glance)
-install(DIRECTORY shaders/ DESTINATION ${CMAKE_INSTALL_DATADIR}/glance/shaders) # the GLSL mirror (docs/GLSL.md)
+# The GLSL mirror (docs/GLSL.md) with its generated constants.glsl; not the backend's stages (shaders/gl/).
+install(DIRECTORY shaders/ DESTINATION ${CMAKE_INSTALL_DATADIR}/glance/shaders PATTERN gl EXCLUDE)
+install(FILES ${GLANCE_GLSL_GENERATED}/constants.glsl DESTINATION ${CMAKE_INSTALL_DATADIR}/glance/shaders)
 install(FILES LICENSE README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
 # pkg-config: glance.pc beside the libraries (cmake/glance.pc.in), paths relative to itself.
 file(RELATIVE_PATH GLANCE_PC_TO_PREFIX /prefix/${CMAKE_INSTALL_LIBDIR}/pkgconfig /prefix)

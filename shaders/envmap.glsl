@@ -1,7 +1,7 @@
 // glance/shaders/envmap.glsl -- the lat-long environment lookup of include/glance/env.h and
 // src/env/envmap.cpp (Environment::radiance), the turn about +Y and the nine-SH ambient
-// irradiance of include/glance/sh.h. Needs nothing before it but the version file; concatenated
-// after fresnel.glsl by convention (docs/GLSL.md).
+// irradiance of include/glance/sh.h. Needs the version file and constants.glsl (SH_COEFFICIENTS)
+// before it; concatenated after fresnel.glsl by convention (docs/GLSL.md).
 //
 // Convention (Blender, three.js and F3D agree): +Y is up; a direction d = (x, y, z) maps to
 //   u = 0.5 + atan2(z, x) / (2 pi),   v = acos(y) / pi,
@@ -85,11 +85,11 @@ float[9] sh_basis(vec3 d) {
 /// Irradiance at normal n from nine coefficients of radiance L_lm (in the order of sh_basis):
 /// the convolution with the clamped cosine, A0 = pi, A1 = 2 pi/3, A2 = pi/4 (ibid., Eqs. 7-8, 13).
 /// coeffs: Environment::ambient_sh().coeffs, in map space (turn n with rotate_y first).
-vec3 sh_irradiance(vec3 coeffs[9], vec3 n) {
+vec3 sh_irradiance(vec3 coeffs[SH_COEFFICIENTS], vec3 n) {
     const float band[9] = float[9](kPi, 2.0 * kPi / 3.0, 2.0 * kPi / 3.0, 2.0 * kPi / 3.0,
                                    kPi / 4.0, kPi / 4.0, kPi / 4.0, kPi / 4.0, kPi / 4.0);
     float y[9] = sh_basis(n);
     vec3 e = vec3(0.0);
-    for (int i = 0; i < 9; ++i) e += band[i] * y[i] * coeffs[i];
+    for (int i = 0; i < SH_COEFFICIENTS; ++i) e += band[i] * y[i] * coeffs[i];
     return max(e, vec3(0.0)); // nine bands can ring slightly negative
 }

@@ -1,7 +1,8 @@
 // glance/shaders/example.frag -- a minimal fragment shader that shades a mesh as glance's CPU
 // renderer does (src/render/render.cpp: shading_normals, then shade_samples with shade() of
 // include/glance/shading.h), without shadows (light visibility 1). Concatenated after
-// version_330.glsl (or version_300es.glsl), fresnel.glsl, envmap.glsl and shading.glsl.
+// version_330.glsl (or version_300es.glsl), constants.glsl, fresnel.glsl, envmap.glsl and
+// shading.glsl.
 // Writes linear radiance: render into a float target and apply exposure and a tone map as
 // glance's image module does, or let GL_FRAMEBUFFER_SRGB encode it (values above 1 clip).
 

@@ -1,6 +1,6 @@
 // glance/shaders/fresnel.glsl -- every Fresnel form of include/glance/fresnel.h and the model
 // registry's dispatch of include/glance/fresnel_model.h, in GLSL 3.30 core (and GLSL ES 3.00).
-// Concatenated after version_330.glsl (or version_300es.glsl); needs nothing else. Same names,
+// Concatenated after version_330.glsl (or version_300es.glsl) and constants.glsl (FRESNEL_MODEL_*). Same names,
 // arguments, conventions and edge cases as the C++; tests/gl checks every form against it.
 //
 // Conventions (all functions):
@@ -211,14 +211,8 @@ float f82_tint(float f0, float tint, float cos_i) {
 }
 
 // ---- The model registry (include/glance/fresnel_model.h) ------------------------------------
-// The ids of glance::FresnelModel, in the enum's order: int(glance::FresnelModel::X).
-
-#define FRESNEL_MODEL_CONSTANT 0
-#define FRESNEL_MODEL_EXACT 1
-#define FRESNEL_MODEL_COOK_TORRANCE 2
-#define FRESNEL_MODEL_SCHLICK 3
-#define FRESNEL_MODEL_CONDUCTOR 4
-#define FRESNEL_MODEL_F82_TINT 5
+// The ids of glance::FresnelModel, FRESNEL_MODEL_CONSTANT ... FRESNEL_MODEL_F82_TINT, are
+// int(glance::FresnelModel::X): constants.glsl, generated from the C++ at build time, defines them.
 
 /// What the light meets, per RGB channel (650, 550, 450 nm). A dielectric uses channel 0 only.
 /// glance::Interface, filled from it as is (dielectric_interface, conductor_interface, ...).

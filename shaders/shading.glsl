@@ -1,6 +1,6 @@
 // glance/shaders/shading.glsl -- the one shading definition of glance, include/glance/shading.h,
 // line for line: Olano's Fresnel environment blend at a surface point. Concatenated after
-// fresnel.glsl (reflectance) and envmap.glsl (sh_irradiance, rotate_y, kPi).
+// constants.glsl, fresnel.glsl (reflectance) and envmap.glsl (sh_irradiance, rotate_y, kPi).
 //
 // With n the unit normal turned toward the viewer, v the unit vector toward the viewer,
 // c = clamp(dot(n, v), 0, 1), r = 2c n - v the mirror direction and l toward the environment's light:
@@ -19,7 +19,7 @@ struct ShadingInputs {
     FresnelParams fresnel;   ///< the blend factor's model, surface and parameter per channel
     vec3 light_direction;    ///< unit, toward the light
     vec3 light_irradiance;   ///< E_light, RGB, at normal incidence
-    vec3 ambient_sh[9];      ///< radiance SH without the light, map space
+    vec3 ambient_sh[SH_COEFFICIENTS]; ///< radiance SH without the light, map space
     float map_cos, map_sin;  ///< world -> map turn about +Y: cos(-a), sin(-a)
 };
 
@@ -48,12 +48,26 @@ vec3 blinn_phong(ShadingInputs inputs, vec3 n, vec3 v, float light_visibility) {
     return colour;
 }
 
-/// The colour at a surface point: n unit normal toward the viewer, v unit vector toward the
+/// The note's two layers at a surface point, each with its weight: shade() is their sum
+/// (shading.h's ShadedLayers).
+struct ShadedLayers {
+    vec3 blinn_phong; ///< (1 - F) * BlinnPhong
+    vec3 mirror;      ///< F * Env(r)
+};
+
+/// The layers at a surface point: n unit normal toward the viewer, v unit vector toward the
 /// viewer, env_radiance_at_r = Env(mirror_direction(n, v)) (env_radiance of envmap.glsl),
-/// light_visibility in [0, 1].
-vec3 shade(ShadingInputs inputs, vec3 n, vec3 v, vec3 env_radiance_at_r, float light_visibility) {
+/// light_visibility in [0, 1]. F is reflectance(specialised(inputs.fresnel), c): the C++'s
+/// reflectance(in.fresnel, c) where no GLANCE_FRESNEL_* define fixes the form (fresnel.glsl).
+ShadedLayers shade_layers(ShadingInputs inputs, vec3 n, vec3 v, vec3 env_radiance_at_r, float light_visibility) {
     vec3 f = reflectance(specialised(inputs.fresnel), view_cosine(n, v));
-    return (vec3(1.0) - f) * blinn_phong(inputs, n, v, light_visibility) + f * env_radiance_at_r;
+    return ShadedLayers((vec3(1.0) - f) * blinn_phong(inputs, n, v, light_visibility), f * env_radiance_at_r);
+}
+
+/// The colour at a surface point (arguments as shade_layers).
+vec3 shade(ShadingInputs inputs, vec3 n, vec3 v, vec3 env_radiance_at_r, float light_visibility) {
+    ShadedLayers l = shade_layers(inputs, n, v, env_radiance_at_r, light_visibility);
+    return l.blinn_phong + l.mirror;
 }
 
 /// The transmission axis, for one camera ray, of an ideal linear polarizer in front of the lens
@@ -67,10 +81,11 @@ vec3 polarizer_axis(vec3 right, vec3 up, vec3 v, float cos_t, float sin_t) {
     return cos_t * r + sin_t * u;
 }
 
-/// shade() seen through the polarizer whose axis polarizer_axis() gave for this ray (shading.h's
-/// shade_polarized): the Blinn-Phong layer passes at 1/2, the mirror layer as
+/// shade_layers() seen through the polarizer whose axis polarizer_axis() gave for this ray
+/// (shading.h's shade_layers_polarized): the Blinn-Phong layer passes at 1/2, the mirror layer as
 /// 1/2 (R_s cos^2 alpha + R_p sin^2 alpha) Env(r), cos alpha = axis . normalize(n x v).
-vec3 shade_polarized(ShadingInputs inputs, vec3 n, vec3 v, vec3 env_radiance_at_r, float light_visibility, vec3 axis) {
+ShadedLayers shade_layers_polarized(ShadingInputs inputs, vec3 n, vec3 v, vec3 env_radiance_at_r, float light_visibility,
+                                    vec3 axis) {
     vec3 rs, rp;
     reflectance_sp(specialised(inputs.fresnel), view_cosine(n, v), rs, rp);
     vec3 s = cross(n, v);
@@ -78,5 +93,12 @@ vec3 shade_polarized(ShadingInputs inputs, vec3 n, vec3 v, vec3 env_radiance_at_
     float cos_a = len > 0.0 ? dot(axis, s) / len : 1.0;
     float cos2 = min(cos_a * cos_a, 1.0), sin2 = 1.0 - cos2;
     vec3 f = 0.5 * (rs + rp);
-    return 0.5 * (vec3(1.0) - f) * blinn_phong(inputs, n, v, light_visibility) + 0.5 * (rs * cos2 + rp * sin2) * env_radiance_at_r;
+    return ShadedLayers(0.5 * (vec3(1.0) - f) * blinn_phong(inputs, n, v, light_visibility),
+                        0.5 * (rs * cos2 + rp * sin2) * env_radiance_at_r);
+}
+
+/// The colour seen through the polarizer (arguments as shade_layers_polarized).
+vec3 shade_polarized(ShadingInputs inputs, vec3 n, vec3 v, vec3 env_radiance_at_r, float light_visibility, vec3 axis) {
+    ShadedLayers l = shade_layers_polarized(inputs, n, v, env_radiance_at_r, light_visibility, axis);
+    return l.blinn_phong + l.mirror;
 }

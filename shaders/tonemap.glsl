@@ -1,6 +1,6 @@
 // glance/shaders/tonemap.glsl -- the display encoding of a PNG (src/image/tonemap.cpp): a tone
-// map per channel, then the sRGB transfer function. Needs nothing before it but the version
-// file. ToneMap's values: 0 none, 1 Reinhard, 2 ACES (glance::ToneMap).
+// map per channel, then the sRGB transfer function. Concatenated after the version file and
+// constants.glsl (TONE_MAP_*: int(glance::ToneMap::X)).
 
 // Every operator reaches 1.0 long before 2^32, so clamping the input there changes no result and
 // keeps ACES's x^2 far inside float's range (tonemap.cpp's kToneMapInputMax).
@@ -8,12 +8,12 @@ const float kToneMapInputMax = 4294967296.0;
 
 /// glance::tone_map: negatives and NaN to 0; none clamps at 1; Reinhard et al. 2002, Eq. 3;
 /// K. Narkowicz 2015, "ACES Filmic Tone Mapping Curve", with input scale 0.6.
-float tone_map(float v, int op) {
+float tone_map(float v, int op) { // op: TONE_MAP_*
     if (!(v > 0.0)) return 0.0;
     v = min(v, kToneMapInputMax);
-    if (op == 0) return min(v, 1.0);
-    if (op == 1) return v / (1.0 + v);
-    float x = 0.6 * v;
+    if (op == TONE_MAP_NONE) return min(v, 1.0);
+    if (op == TONE_MAP_REINHARD) return v / (1.0 + v);
+    float x = 0.6 * v; // TONE_MAP_ACES
     return clamp(x * (2.51 * x + 0.03) / (x * (2.43 * x + 0.59) + 0.14), 0.0, 1.0);
 }
 

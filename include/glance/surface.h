@@ -1,7 +1,7 @@
 // glance/surface.h — a model file's materials (glance/scene.h SurfaceMaterial) as the note's two
 // layers, by the table of docs/MATERIALS.md (src/render/surface.cpp), resolved once per render;
 // per hit only what a texture or the vertex colours change is computed again. Both backends use
-// it: the CPU per sample, the OpenGL backend per pixel (shaders/render.glsl surface_inputs, the
+// it: the CPU per sample, the OpenGL backend per pixel (shaders/gl/render.glsl surface_inputs, the
 // GLSL of shade_inputs_at).
 #pragma once
 

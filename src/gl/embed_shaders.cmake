@@ -1,12 +1,19 @@
 # Writes a C++ source holding the files of shaders/ as strings (src/gl/shaders.h), so the library
-# reads no file at run time:
-#   cmake -DSHADER_DIR=shaders -DOUTPUT=out.cpp -DFILES="a.glsl;b.frag" -P embed_shaders.cmake
+# reads no file at run time. FILES are named as under shaders/ ("fresnel.glsl", "gl/render.glsl");
+# each is read from SHADER_DIR, or from GENERATED_DIR (the headers glsl_constants.cpp prints).
+#   cmake -DSHADER_DIR=shaders -DGENERATED_DIR=build/shaders -DOUTPUT=out.cpp -DFILES="a.glsl;gl/b.frag" -P embed_shaders.cmake
 cmake_minimum_required(VERSION 3.25)
 set(text "// Generated from shaders/ by src/gl/embed_shaders.cmake at build time: do not edit.\n")
 string(APPEND text "#include \"gl/shaders.h\"\n\nnamespace glance::gl_detail {\n\nconst EmbeddedShader kEmbeddedShaders[] = {\n")
 set(count 0)
 foreach(f IN LISTS FILES)
-  file(READ "${SHADER_DIR}/${f}" body)
+  if(EXISTS "${SHADER_DIR}/${f}")
+    file(READ "${SHADER_DIR}/${f}" body)
+  elseif(EXISTS "${GENERATED_DIR}/${f}")
+    file(READ "${GENERATED_DIR}/${f}" body)
+  else()
+    message(FATAL_ERROR "${f} is in neither ${SHADER_DIR} nor ${GENERATED_DIR}")
+  endif()
   if(body MATCHES "\\)glsl_\"")
     message(FATAL_ERROR "${f} holds the raw string's delimiter )glsl_\"")
   endif()

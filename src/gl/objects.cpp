@@ -71,26 +71,53 @@ Program::Program(const std::vector<std::string_view>& vertex, const std::vector<
     }
 }
 
-void Program::set(const std::string& name, const FresnelParams& p) const {
-    set(name + ".model", int(p.model));
-    set(name + ".surface.conductor", p.surface.conductor ? 1 : 0);
-    set(name + ".surface.f0_given", p.surface.f0_given ? 1 : 0);
-    set(name + ".surface.eta", p.surface.eta);
-    set(name + ".surface.k", p.surface.k);
-    set(name + ".surface.f0", p.surface.f0);
-    set(name + ".param", p.param);
+namespace {
+
+// One field: its location, or a count of the missing.
+struct Fields {
+    GLuint program;
+    int missing = 0;
+    GLint at(const std::string& name) {
+        const GLint location = glGetUniformLocation(program, name.c_str());
+        if (location < 0) ++missing;
+        return location;
+    }
+    void set(const std::string& name, int v) { glUniform1i(at(name), v); }
+    void set(const std::string& name, float v) { glUniform1f(at(name), v); }
+    void set(const std::string& name, glm::vec3 v) { glUniform3f(at(name), v.x, v.y, v.z); }
+};
+
+void upload(Fields& f, const std::string& name, const FresnelParams& p) {
+    f.set(name + ".model", int(p.model));
+    f.set(name + ".surface.conductor", p.surface.conductor ? 1 : 0);
+    f.set(name + ".surface.f0_given", p.surface.f0_given ? 1 : 0);
+    f.set(name + ".surface.eta", p.surface.eta);
+    f.set(name + ".surface.k", p.surface.k);
+    f.set(name + ".surface.f0", p.surface.f0);
+    f.set(name + ".param", p.param);
 }
 
-void Program::set(const std::string& name, const ShadingInputs& in) const {
-    set(name + ".kd", in.kd);
-    set(name + ".ks", in.ks);
-    set(name + ".shininess", in.shininess);
-    set(name + ".fresnel", in.fresnel);
-    set(name + ".light_direction", in.light_direction);
-    set(name + ".light_irradiance", in.light_irradiance);
-    for (int i = 0; i < 9; ++i) set(name + ".ambient_sh[" + std::to_string(i) + "]", in.ambient_sh[std::size_t(i)]);
-    set(name + ".map_cos", in.map_cos);
-    set(name + ".map_sin", in.map_sin);
+} // namespace
+
+int upload(GLuint program, const std::string& name, const FresnelParams& p) {
+    Fields f{program};
+    upload(f, name, p);
+    return f.missing;
+}
+
+int upload(GLuint program, const std::string& name, const ShadingInputs& in) {
+    Fields f{program};
+    f.set(name + ".kd", in.kd);
+    f.set(name + ".ks", in.ks);
+    f.set(name + ".shininess", in.shininess);
+    upload(f, name + ".fresnel", in.fresnel);
+    f.set(name + ".light_direction", in.light_direction);
+    f.set(name + ".light_irradiance", in.light_irradiance);
+    for (std::size_t i = 0; i < in.ambient_sh.size(); ++i)
+        f.set(name + ".ambient_sh[" + std::to_string(i) + "]", in.ambient_sh[i]);
+    f.set(name + ".map_cos", in.map_cos);
+    f.set(name + ".map_sin", in.map_sin);
+    return f.missing;
 }
 
 MeshBuffers::MeshBuffers(const Mesh& m) {

@@ -19,6 +19,14 @@ namespace glance::gl_detail {
 /// The text of a built-in shader (a file of shaders/); throws glance::Error if there is none.
 std::string_view shader(std::string_view name);
 
+/// Uploads p or in to the uniform struct `name` of fresnel.glsl's FresnelParams or shading.glsl's
+/// ShadingInputs in program (in use), field by field as docs/GLSL.md lists them: the one upload
+/// of these structs, which the backend and the GLSL tests (tests/gl) both use. Returns how many
+/// fields the program has no location for (the compiler removed them, or the names differ):
+/// glUniform* ignores those; a program that reads every field gets 0.
+int upload(GLuint program, const std::string& name, const FresnelParams& p);
+int upload(GLuint program, const std::string& name, const ShadingInputs& in);
+
 /// A linked program of built-in shaders: each stage is version_330.glsl, then defines (lines of
 /// "#define NAME VALUE", the compile-time choices of docs/GL.md), then the named files.
 class Program {
@@ -37,9 +45,9 @@ class Program {
     void set(const std::string& name, glm::vec3 v) const { glUniform3f(at(name), v.x, v.y, v.z); }
     void set(const std::string& name, glm::vec4 v) const { glUniform4f(at(name), v.x, v.y, v.z, v.w); }
     void set(const std::string& name, const glm::mat4& m) const { glUniformMatrix4fv(at(name), 1, GL_FALSE, &m[0][0]); }
-    /// The uniform structs of fresnel.glsl and shading.glsl, field by field (docs/GLSL.md).
-    void set(const std::string& name, const FresnelParams& p) const;
-    void set(const std::string& name, const ShadingInputs& in) const;
+    /// The uniform structs of fresnel.glsl and shading.glsl, field by field (upload below).
+    void set(const std::string& name, const FresnelParams& p) const { upload(id_, name, p); }
+    void set(const std::string& name, const ShadingInputs& in) const { upload(id_, name, in); }
 
   private:
     GLuint id_ = 0;

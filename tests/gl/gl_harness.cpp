@@ -20,6 +20,7 @@ std::string Context::renderer() const { return glance::gl_detail::renderer_name(
 
 std::string shader_file(const std::string& name) {
     std::ifstream in(std::string(GLANCE_SHADER_DIR) + "/" + name, std::ios::binary);
+    if (!in) in.open(std::string(GLANCE_GENERATED_SHADER_DIR) + "/" + name, std::ios::binary);
     if (!in) throw std::runtime_error("cannot read shaders/" + name);
     std::ostringstream text;
     text << in.rdbuf();
@@ -27,7 +28,7 @@ std::string shader_file(const std::string& name) {
 }
 
 std::vector<std::string> shader_sources(const std::vector<std::string>& files, const std::string& main) {
-    std::vector<std::string> sources{shader_file("version_330.glsl")};
+    std::vector<std::string> sources{shader_file("version_330.glsl"), shader_file("constants.glsl")};
     for (const std::string& f : files) sources.push_back(shader_file(f));
     if (!main.empty()) sources.push_back(main);
     return sources;
@@ -147,29 +148,13 @@ GLint location(GLuint program, const std::string& name) {
 }
 
 void set_uniform(GLuint program, const std::string& name, const glance::FresnelParams& p) {
-    const glance::Interface& s = p.surface;
-    glUniform1i(location(program, name + ".model"), int(p.model));
-    glUniform1i(location(program, name + ".surface.conductor"), s.conductor ? 1 : 0);
-    glUniform1i(location(program, name + ".surface.f0_given"), s.f0_given ? 1 : 0);
-    glUniform3f(location(program, name + ".surface.eta"), s.eta.x, s.eta.y, s.eta.z);
-    glUniform3f(location(program, name + ".surface.k"), s.k.x, s.k.y, s.k.z);
-    glUniform3f(location(program, name + ".surface.f0"), s.f0.x, s.f0.y, s.f0.z);
-    glUniform3f(location(program, name + ".param"), p.param.x, p.param.y, p.param.z);
+    if (const int missing = glance::gl_detail::upload(program, name, p))
+        throw std::runtime_error("the program has no location for " + std::to_string(missing) + " fields of " + name);
 }
 
 void set_uniform(GLuint program, const std::string& name, const glance::ShadingInputs& in) {
-    const auto vec3 = [&](const std::string& field, glm::vec3 v) {
-        glUniform3f(location(program, name + field), v.x, v.y, v.z);
-    };
-    vec3(".kd", in.kd);
-    vec3(".ks", in.ks);
-    glUniform1f(location(program, name + ".shininess"), in.shininess);
-    set_uniform(program, name + ".fresnel", in.fresnel);
-    vec3(".light_direction", in.light_direction);
-    vec3(".light_irradiance", in.light_irradiance);
-    for (int i = 0; i < 9; ++i) vec3(".ambient_sh[" + std::to_string(i) + "]", in.ambient_sh[std::size_t(i)]);
-    glUniform1f(location(program, name + ".map_cos"), in.map_cos);
-    glUniform1f(location(program, name + ".map_sin"), in.map_sin);
+    if (const int missing = glance::gl_detail::upload(program, name, in))
+        throw std::runtime_error("the program has no location for " + std::to_string(missing) + " fields of " + name);
 }
 
 } // namespace gltest

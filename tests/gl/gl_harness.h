@@ -1,12 +1,13 @@
 // tests/gl/gl_harness.h -- what the GLSL tests share: a headless OpenGL 3.3 core context through
 // EGL (no display, no X), the shaders of shaders/ read and compiled as docs/GLSL.md says, a
-// float render target, and the uniform uploads of FresnelParams and ShadingInputs.
+// float render target, and glance_gl's uploads of FresnelParams and ShadingInputs.
 #pragma once
 
 #include <glance/fresnel_model.h>
 #include <glance/shading.h>
 
 #include "gl/context.h"
+#include "gl/objects.h"
 
 #include <epoxy/gl.h>
 #include <gtest/gtest.h>
@@ -45,10 +46,10 @@ class GlTest : public ::testing::Test {
     Context context_;
 };
 
-/// shaders/<name>, as text.
+/// shaders/<name>, as text: a file of the source tree, or one the build generated (constants.glsl).
 std::string shader_file(const std::string& name);
-/// version_330.glsl, the named files, then main (the stage's own code): one glShaderSource
-/// string each, as docs/GLSL.md says.
+/// version_330.glsl, constants.glsl, the named files, then main (the stage's own code): one
+/// glShaderSource string each, as docs/GLSL.md says.
 std::vector<std::string> shader_sources(const std::vector<std::string>& files, const std::string& main = "");
 
 /// Compiles and links; throws std::runtime_error with the info log on failure.
@@ -78,8 +79,9 @@ class FloatTarget {
 };
 
 /// Uploads FresnelParams and ShadingInputs to the uniform structs of fresnel.glsl and
-/// shading.glsl named `name` (e.g. "u_shading"), field by field, as docs/GLSL.md shows. The
-/// program must be in use.
+/// shading.glsl named `name` (e.g. "u_shading") through glance_gl's own upload (src/gl/objects.h,
+/// the backend's path), and throws std::runtime_error if the program lacks a location for any
+/// field. The program must be in use.
 void set_uniform(GLuint program, const std::string& name, const glance::FresnelParams& p);
 void set_uniform(GLuint program, const std::string& name, const glance::ShadingInputs& in);
 

@@ -1,4 +1,4 @@
-// glance/shaders/render_fullscreen.vert -- one triangle covering the viewport at the far plane
+// glance/shaders/gl/render_fullscreen.vert -- one triangle covering the viewport at the far plane
 // (depth 1), for the OpenGL backend's sphere, shading, background, presentation and shadow-sphere passes.
 // Concatenated after version_330.glsl; draw 3 vertices with no attributes (a bound VAO).
 

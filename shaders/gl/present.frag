@@ -1,8 +1,8 @@
-// glance/shaders/present.frag -- glance::GlRenderer::present (docs/GL.md): the sum of the sample
+// glance/shaders/gl/present.frag -- glance::GlRenderer::present (docs/GL.md): the sum of the sample
 // passes resolved as render_gl() resolves it (the mean, or with a transparent background the
 // mean over covering samples), then a PNG's encoding (tonemap.glsl), drawn over the viewport.
 // A transparent background is shown over a grey checkerboard. Concatenated after
-// version_330.glsl and tonemap.glsl.
+// version_330.glsl, constants.glsl and tonemap.glsl.
 
 uniform sampler2D u_sum;        ///< RGBA32F: RGB the sum of colour, A the sum of coverage (GL rows)
 uniform vec2 u_film;            ///< its size
@@ -10,7 +10,7 @@ uniform vec4 u_viewport;        ///< x, y, width, height of the viewport it fill
 uniform float u_passes;         ///< how many passes the sum holds (>= 1)
 uniform int u_transparent;      ///< 1: colour / coverage, alpha = coverage / passes
 uniform float u_scale;          ///< 2^exposure
-uniform int u_tone_map;         ///< 0 none, 1 Reinhard, 2 ACES
+uniform int u_tone_map;         ///< TONE_MAP_*: int(glance::ToneMap)
 
 layout(location = 0) out vec4 frag_colour;
 

@@ -1,8 +1,8 @@
-// glance/shaders/render_shade.frag -- the OpenGL backend's shading of the G-buffer (docs/GL.md):
+// glance/shaders/gl/render_shade.frag -- the OpenGL backend's shading of the G-buffer (docs/GL.md):
 // where a surface was drawn (the pass's depth test keeps only those pixels), its normal and
 // position, the camera's ray through the pixel at this pass's sample, and surface_colour of
-// render.glsl. Concatenated after version_330.glsl, fresnel.glsl, envmap.glsl, shading.glsl and
-// render.glsl.
+// render.glsl. Concatenated after the
+// surface files (docs/GL.md: version_330.glsl ... gl/render.glsl).
 
 uniform sampler2D u_gbuffer_normal;   ///< xyz the normal (not normalised), w 1 where a surface is
 uniform sampler2D u_gbuffer_position; ///< xyz the world position, w its material (Mesh::material + 1)

@@ -1,7 +1,7 @@
-// glance/shaders/shadow_sphere.frag -- the exact spheres into the shadow map: per texel, the
+// glance/shaders/gl/shadow_sphere.frag -- the exact spheres into the shadow map: per texel, the
 // light's parallel ray (toward -light direction, from the plane u_light_origin + x u + y v)
-// against u_spheres (render.glsl), its depth along the light. Concatenated after version_330.glsl,
-// fresnel.glsl, envmap.glsl, shading.glsl and render.glsl.
+// against u_spheres (render.glsl), its depth along the light. Concatenated after the
+// surface files (docs/GL.md: version_330.glsl ... gl/render.glsl).
 
 uniform vec3 u_light_origin;    ///< the box's centre on its face toward the light
 uniform vec3 u_light_u, u_light_v; ///< the box's half extents across the light, world units

@@ -1,8 +1,9 @@
-// glance/shaders/render.glsl -- what the stages of the OpenGL backend (src/gl/renderer.cpp,
+// glance/shaders/gl/render.glsl -- what the stages of the OpenGL backend (src/gl/passes.cpp,
 // docs/GL.md) share: the CPU's pinhole camera per pixel, the nearest of a list of exact spheres,
 // the shadow map lookup and the surface colour of src/render/render.cpp (shading_normals, then
 // shade_samples with shade() of shading.glsl, or an output variable). Concatenated after
-// version_330.glsl, fresnel.glsl, envmap.glsl and shading.glsl, before render_mesh.frag,
+// version_330.glsl, constants.glsl, fresnel.glsl, envmap.glsl, shading.glsl and gl/constants.glsl
+// (AOV_*, BACKGROUND_*, SPHERES_PER_DRAW), before render_mesh.frag,
 // render_sphere.frag, render_background.frag or shadow_sphere.frag.
 
 uniform ShadingInputs u_shading;   ///< glance::resolve_shading(look, env), field by field
@@ -20,10 +21,10 @@ uniform mat4 u_view_projection;    ///< world -> clip, jittered by u_jitter (dep
 
 // Choices the backend fixes at compile time, one program per combination (docs/GL.md), so
 // that a driver running both sides of a branch under a mask (llvmpipe) pays only for what is
-// drawn. GLANCE_AOV: 0 shaded, 1 F (Aov::Fresnel), 2 |Schlick - exact| (Aov::SchlickError).
+// drawn. GLANCE_AOV: AOV_SHADED, AOV_FRESNEL (F) or AOV_SCHLICK_ERROR (|Schlick - exact|).
 // GLANCE_SHADOWS: 1 looks visibility up in the shadow map, 0 lights every point.
 #ifndef GLANCE_AOV
-#define GLANCE_AOV 0
+#define GLANCE_AOV AOV_SHADED
 #endif
 #ifndef GLANCE_SHADOWS
 #define GLANCE_SHADOWS 0
@@ -40,8 +41,8 @@ uniform mat4 u_light_matrix;       ///< world -> the light's NDC (orthographic)
 uniform float u_shadow_texel;      ///< one texel's width in world units
 uniform float u_shadow_depth_scale; ///< light NDC depth [0, 1] per world unit along the light
 
-// Up to 64 spheres per draw: centre and radius.
-uniform vec4 u_spheres[64];
+// Up to SPHERES_PER_DRAW spheres per draw: centre and radius.
+uniform vec4 u_spheres[SPHERES_PER_DRAW];
 uniform int u_sphere_count;
 
 /// The primary ray's direction through this fragment's pixel at this pass's sample: the CPU's
@@ -148,8 +149,8 @@ vec4 surface_colour(ShadingInputs inputs, vec3 normal, vec3 dir, vec3 p) {
     if (dot(n, dir) > 0.0) n = -n;
     vec3 v = -dir;
     float c = view_cosine(n, v);
-    if (GLANCE_AOV == 1) return vec4(reflectance(specialised(inputs.fresnel), c), 1.0);
-    if (GLANCE_AOV == 2) return vec4(abs(reflectance(u_schlick, c) - reflectance(u_exact, c)), 1.0);
+    if (GLANCE_AOV == AOV_FRESNEL) return vec4(reflectance(specialised(inputs.fresnel), c), 1.0);
+    if (GLANCE_AOV == AOV_SCHLICK_ERROR) return vec4(abs(reflectance(u_schlick, c) - reflectance(u_exact, c)), 1.0);
     vec3 env_at_r = env_radiance(u_env, u_shading.map_cos, u_shading.map_sin, mirror_direction(n, v));
     if (GLANCE_POLARIZER == 1)
         return vec4(shade_polarized(inputs, n, v, env_at_r, light_visibility(p, n),

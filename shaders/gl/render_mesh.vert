@@ -1,4 +1,4 @@
-// glance/shaders/render_mesh.vert -- the OpenGL backend's mesh stage (docs/GL.md): world-space
+// glance/shaders/gl/render_mesh.vert -- the OpenGL backend's mesh stage (docs/GL.md): world-space
 // positions and per-vertex normals as Scene holds them, to u_view_projection's clip space (the
 // camera, or the light for the shadow map), with the texture coordinates and vertex colours the
 // G-buffer's base colour needs. Concatenated after version_330.glsl.

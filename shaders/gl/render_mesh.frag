@@ -1,4 +1,4 @@
-// glance/shaders/render_mesh.frag -- the OpenGL backend's mesh fragments into the G-buffer
+// glance/shaders/gl/render_mesh.frag -- the OpenGL backend's mesh fragments into the G-buffer
 // (docs/GL.md): the interpolated normal (not normalised; w = 1 marks a surface), the world
 // position with the mesh's material in w (Mesh::material + 1; 0 the render's own look), and the
 // base colour a file material varies by: its factor times its texture times the vertex colour

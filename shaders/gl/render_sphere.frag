@@ -1,8 +1,8 @@
-// glance/shaders/render_sphere.frag -- the OpenGL backend's exact spheres into the G-buffer:
+// glance/shaders/gl/render_sphere.frag -- the OpenGL backend's exact spheres into the G-buffer:
 // over a triangle covering the film, the camera's ray through the pixel against u_spheres
 // (render.glsl), the exact normal p - centre, the hit point, and the hit's depth through
-// u_view_projection as the mesh stage's. Misses are discarded. Concatenated after
-// version_330.glsl, fresnel.glsl, envmap.glsl, shading.glsl and render.glsl.
+// u_view_projection as the mesh stage's. Misses are discarded. Concatenated after the
+// surface files (docs/GL.md: version_330.glsl ... gl/render.glsl).
 
 layout(location = 0) out vec4 g_normal;
 layout(location = 1) out vec4 g_position;
