@@ -92,6 +92,10 @@ add_library(glance_objects OBJECT
   src/render/render.cpp
   src/render/surface.cpp
   src/render/note_panels.cpp
+  src/options/values.cpp
+  src/options/render_options.cpp
+  src/options/camera_choice.cpp
+  src/options/fresnel_request.cpp
   src/plot/canvas.cpp
   src/version/version.cpp
 )
@@ -146,7 +150,11 @@ add_library(glance_cli STATIC
   src/cli/parse.cpp
   src/cli/flags.cpp
   src/cli/cli.cpp
-  src/cli/render_command.cpp
+  src/cli/options.cpp
+  src/cli/inputs.cpp
+  src/cli/render.cpp
+  src/cli/compare.cpp
+  src/cli/info.cpp
   src/cli/fresnel_command.cpp
   src/cli/plot_command.cpp
   src/cli/view_command.cpp

@@ -68,6 +68,10 @@ enum class ToneMap { None, Reinhard, Aces };
 /// Parses "none", "reinhard", "aces"; throws glance::Error otherwise.
 GLANCE_API ToneMap parse_tone_map(std::string_view name);
 
+/// Exposure, stops: 2^exposure stays a normal, finite, non-zero float, so exposure × radiance is
+/// never NaN (it may round to infinity, which the tone map and the writers clamp).
+inline constexpr float kMinExposure = -64.0f, kMaxExposure = 64.0f;
+
 struct WriteOptions {
     float exposure = 0.0f;            ///< stops: every format is scaled by 2^exposure
     ToneMap tone_map = ToneMap::Aces; ///< PNG only; linear formats are never tone mapped

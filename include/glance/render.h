@@ -146,6 +146,13 @@ struct RenderSettings {
     Runtime runtime;
 };
 
+/// The ranges validate() accepts beyond those of the Fresnel parameters (glance/fresnel.h) and
+/// the camera (glance/scene.h), for front ends to state (glance/options.h).
+inline constexpr int kMaxSpp = 4096, kMaxThreads = 1024;
+inline constexpr float kMaxShininess = 1e6f;
+inline constexpr float kMaxBackground = 1e6f; ///< radiance: 30 times the built-in sun, far past any backdrop
+inline constexpr float kMaxPolarizerDeg = 360.0f;
+
 /// Throws glance::Error naming the field ("size", "spp", "diffuse", "ior", "fresnel", "threads",
 /// the camera's fields, ...) for settings out of range.
 GLANCE_API void validate(const RenderSettings& settings);

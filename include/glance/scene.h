@@ -19,6 +19,10 @@
 
 namespace glance {
 
+/// The field of view, degrees: 0.01° still frames a scene from 1.2e4 radii (inside render's
+/// limit of 1e5 radii); 179° keeps tan(fov/2) at 115, so the outermost rays stay finite.
+inline constexpr float kMinFovDeg = 0.01f, kMaxFovDeg = 179.0f;
+
 struct GLANCE_API Camera {
     glm::vec3 position{0.0f, 0.0f, 5.0f};
     glm::vec3 look_at{0.0f};

@@ -8,12 +8,12 @@
 // registry's range (glance/fresnel.h, as `glance fresnel` checks its options): a value outside
 // it, NaN included, is a ValueError naming the argument and the range, so every result is a
 // reflectance in [0, 1]. Environment, Scene and render wrap the library's objects; render's
-// options are the command line's, read by the same parser (glance_cli's parse_render_args), so
-// their defaults, ranges and messages are the program's. glance::Error becomes ValueError (a bad
+// keyword arguments are the rows of the library's options table (glance/options.h) that the
+// Python front end takes, given as typed values (numbers, tuples, str), so their defaults, ranges,
+// messages and the docstring are the program's. glance::Error becomes ValueError (a bad
 // value) or OSError (a file), one line made printable (glance::printable) as the CLI prints it.
 // Loads and renders run on a worker thread while this one polls for Ctrl-C (KeyboardInterrupt).
 // Colour with alpha is premultiplied, in and out (render, render_layers, write_image), as the EXR.
-#include "cli/commands.h"
 #include "glance/env.h"
 #include "glance/error.h"
 #include "glance/file_access.h"
@@ -22,6 +22,7 @@
 #include "glance/gl.h"
 #include "glance/image.h"
 #include "glance/materials.h"
+#include "glance/options.h"
 #include "glance/render.h"
 #include "glance/scene.h"
 #include "glance/version.h"
@@ -73,16 +74,15 @@ std::string one_line(std::string_view message, const std::string& path = {}) {
     return glance::printable(glance::first_line(m));
 }
 
-/// A message as Python's user reads it: an option named by its keyword ("--camera-pos: ..."
-/// reads "camera_pos: ..."), one line.
-std::string python_message(const std::string& message) {
-    std::string m = one_line(message);
-    if (m.rfind("--", 0) == 0) {
-        m.erase(0, 2);
-        for (std::size_t i = 0; i < m.size() && m[i] != ':' && m[i] != ' ' && m[i] != ','; ++i)
-            if (m[i] == '-') m[i] = '_';
-    }
-    return m;
+/// A render's error as Python's user reads it: each field by the keyword that answers for it
+/// ("camera position" is camera_pos=), one line.
+std::string python_message(const glance::Error& e) {
+    return one_line(glance::message_for(e, glance::front::python, [](std::string_view key) { return std::string(key); }));
+}
+
+/// glance.fresnel.reflectance's error: the fields are its arguments, the Fresnel model its model.
+std::string registry_message(const glance::Error& e) {
+    return one_line(glance::spell_error(e, [](std::string_view field) { return std::string(field == "fresnel" ? "model" : ""); }));
 }
 
 /// OSError: a file could not be read or written.
@@ -601,7 +601,7 @@ template <class T> void def_forms(py::module_& m, const std::string& suffix) {
         "f82_tint(f0, tint, cos_i): the F82-tint form for conductors (Hoffman 2019; Kutz et al. 2021).");
 }
 
-std::string option_text(const std::string& key, const py::handle& v);
+py::object python_values(const py::handle& v);
 
 // ---- the registry's dispatch ------------------------------------------------------------------
 
@@ -611,21 +611,25 @@ std::string option_text(const std::string& key, const py::handle& v);
 py::array_t<double> registry_reflectance(const std::string& model, const py::object& cos_i, const py::object& ior,
                                          const py::object& f0, const py::object& k,
                                          std::optional<std::string> material) {
-    glance::cli::FresnelArgs args; // glance fresnel's own options and rules (fresnel_surface)
-    args.model = model;
-    const auto number = [](const char* key, const py::object& v) -> std::optional<std::string> {
-        if (v.is_none()) return std::nullopt;
-        return option_text(key, v);
+    glance::FresnelRequest request; // glance fresnel's own options and rules (fresnel_surface)
+    request.model = model;
+    const auto number = [](const char* key, const py::object& value) -> std::optional<double> {
+        if (value.is_none()) return std::nullopt;
+        const py::object v = python_values(value);
+        if (py::isinstance<py::bool_>(v) || !(py::isinstance<py::int_>(v) || py::isinstance<py::float_>(v)))
+            throw py::value_error(std::string(key) + ": a number is needed, not " +
+                                  py::str(py::type::of(v).attr("__name__")).cast<std::string>());
+        return v.cast<double>();
     };
-    args.ior = number("ior", ior);
-    args.f0 = number("f0", f0);
-    args.k = number("k", k);
-    args.material = material;
-    glance::cli::FresnelSurface s;
+    request.ior = number("ior", ior);
+    request.f0 = number("f0", f0);
+    request.k = number("k", k);
+    request.material = material;
+    glance::FresnelSurface s;
     try {
-        s = glance::cli::fresnel_surface(args);
+        s = glance::fresnel_surface(request);
     } catch (const glance::Error& e) {
-        throw py::value_error(python_message(glance::cli::message_for(glance::cli::Command::Fresnel, e)));
+        throw py::value_error(registry_message(e));
     }
     const Operand<double> c = operand<double>(cos_i, "cos_i");
     check_operand(c, kCos);
@@ -754,109 +758,125 @@ py::object python_values(const py::handle& v) {
     return py::reinterpret_borrow<py::object>(v);
 }
 
-/// One keyword argument as the command line would give it.
-std::string option_text(const std::string& key, const py::handle& value) {
+/// One keyword argument as the options table's value of its type: a number, numbers (a tuple, a
+/// list, an array), a str (which the table reads as the program reads its text), a bool for a
+/// flag. Anything else is a ValueError naming the keyword.
+glance::OptionValue option_value(const glance::OptionInfo& option, const py::handle& value) {
+    using glance::OptionType;
     const py::object v = python_values(value);
-    const std::string name = glance::printable(key);
-    if (py::isinstance<py::bool_>(v))
-        throw py::value_error(name + ": a flag is given as True or False only to shadows");
-    if (py::isinstance<py::str>(v)) return v.cast<std::string>();
-    if (py::isinstance<py::int_>(v) || py::isinstance<py::float_>(v)) return py::str(py::repr(v)).cast<std::string>();
-    if (py::isinstance<py::sequence>(v)) {
-        const auto seq = v.cast<py::sequence>();
-        std::string text;
-        const std::string sep = key == "size" ? "x" : ",";
-        for (std::size_t i = 0; i < seq.size(); ++i) {
-            if (py::isinstance<py::bool_>(seq[i]) ||
-                (!py::isinstance<py::int_>(seq[i]) && !py::isinstance<py::float_>(seq[i])))
-                throw py::value_error(name + ": every item must be a number");
-            text += (i ? sep : "") + py::str(py::repr(seq[i])).cast<std::string>();
-        }
-        return text;
+    const std::string name(option.key);
+    const auto is_number = [](const py::handle& h) {
+        return !py::isinstance<py::bool_>(h) && (py::isinstance<py::int_>(h) || py::isinstance<py::float_>(h));
+    };
+    if (option.type == OptionType::Flag) {
+        if (!py::isinstance<py::bool_>(v)) throw py::value_error(name + ": True or False");
+        return v.cast<bool>();
     }
-    throw py::value_error(name + ": " + std::string(py::str(py::type::of(v).attr("__name__"))) +
-                          " is not a value for it");
+    if (py::isinstance<py::bool_>(v)) throw py::value_error(name + ": a flag is given as True or False only to shadows");
+    if (py::isinstance<py::str>(v)) return v.cast<std::string>();
+    if (is_number(v)) {
+        if (option.type == OptionType::Text && option.key == "camera" && py::isinstance<py::int_>(v))
+            return py::str(v).cast<std::string>(); // camera=INDEX
+        return v.cast<double>();                    // 2**70 becomes 1.2e21, which the range refuses
+    }
+    if (py::isinstance<py::sequence>(v)) {
+        std::vector<double> numbers;
+        for (const py::handle item : v.cast<py::sequence>()) {
+            if (!is_number(item)) throw py::value_error(name + ": every item must be a number");
+            numbers.push_back(item.cast<double>());
+        }
+        return numbers;
+    }
+    throw py::value_error(name + ": " + py::str(py::type::of(v).attr("__name__")).cast<std::string>() + " is not a value for it");
 }
 
-glance::cli::RenderArgs render_args(const py::kwargs& options) {
-    glance::cli::RenderArgs a;
+/// The keywords render() takes, from the table: "size, spp, ...".
+std::string python_keywords() {
+    std::string out;
+    for (const glance::OptionInfo& o : glance::render_options())
+        if (o.fronts & glance::front::python) out += (out.empty() ? "" : ", ") + std::string(o.key);
+    return out;
+}
+
+/// A table default as Python writes it: (800, 800), (0, 1, 0), 'schlick', 1.5, False.
+std::string python_default(const glance::OptionInfo& o) {
+    using glance::OptionType;
+    const std::string d(o.default_text);
+    if (o.type == OptionType::Flag) return "False";
+    if (d.empty()) return "unset";
+    if (o.type == OptionType::Size || o.type == OptionType::Vec3) {
+        std::string out = "(";
+        for (const char c : d) out += (c == 'x' || c == ',') ? std::string(", ") : std::string(1, c);
+        return out + ")";
+    }
+    if (o.type == OptionType::Text) return "'" + d + "'";
+    return d;
+}
+
+std::string render_doc();
+/// The docstring, made once and kept for the life of the module.
+const std::string& render_doc_text() {
+    static const std::string doc = render_doc();
+    return doc;
+}
+
+/// render()'s docstring: the keyword arguments from the options table, each with its default,
+/// unit and help as the program's --help gives them.
+std::string render_doc() {
+    std::string doc =
+        "render(scene, env, **options) -> float32 H x W x 3 (x 4 with background='transparent') array of linear "
+        "radiance; with alpha, premultiplied (colour weighted by coverage, as the EXR and render_layers' layers).\n\n"
+        "Options, as `glance render`'s with snake_case names, the same defaults and checks (glance/options.h); a str "
+        "for any of them is read as the program reads its text:\n";
+    for (const glance::OptionInfo& o : glance::render_options()) {
+        if (!(o.fronts & glance::front::python)) continue;
+        std::string help = glance::spell_help(o.help, [](std::string_view key) { return std::string(key) + "="; });
+        if (const std::size_t nl = help.find('\n'); nl != std::string::npos) help = help.substr(0, nl); // blend's model list
+        doc += "  " + std::string(o.key) + "=" + python_default(o) + (o.unit.empty() ? "" : " (" + std::string(o.unit) + ")") +
+               ": " + help + "\n";
+    }
+    return doc + "The model, the map's range and rotation, and the exposure and tone map belong to Scene.load, "
+                 "Environment.load and write_image.\nThe GIL is released while rendering; Ctrl-C raises KeyboardInterrupt.";
+}
+
+/// render()'s keyword arguments as a job: the table's defaults for Python, each keyword set
+/// through the table, then the checks between them.
+glance::RenderJob render_job(const py::kwargs& options) {
+    glance::RenderJob job = glance::default_job(glance::front::python);
     for (const auto& [k, value] : options) {
         const std::string key = k.cast<std::string>();
-        if (key == "shadows") {
-            const py::object v = python_values(value);
-            if (!py::isinstance<py::bool_>(v)) throw py::value_error("shadows: True or False");
-            a.shadows = v.cast<bool>();
-            continue;
+        const glance::OptionInfo* option = glance::option(key, glance::front::python);
+        if (!option)
+            throw py::type_error("render() got an unexpected keyword argument '" + glance::printable(key) +
+                                 "' (options: " + python_keywords() + ")");
+        const glance::OptionValue v = option_value(*option, value);
+        try {
+            glance::set_option(job, *option, v);
+        } catch (const glance::Error& e) {
+            throw py::value_error(python_message(e));
         }
-        const std::string text = option_text(key, value);
-        if (key == "size")
-            a.size = text, a.size_given = true;
-        else if (key == "spp")
-            a.spp = text;
-        else if (key == "fov")
-            a.fov = text, a.fov_given = true;
-        else if (key == "camera_pos")
-            a.camera_pos = text;
-        else if (key == "look_at")
-            a.look_at = text;
-        else if (key == "up")
-            a.up = text, a.up_given = true;
-        else if (key == "camera")
-            a.camera = text;
-        else if (key == "polarizer")
-            a.polarizer = text;
-        else if (key == "blend")
-            a.blend = text;
-        else if (key == "ior")
-            a.ior = text;
-        else if (key == "f0")
-            a.f0 = text;
-        else if (key == "diffuse")
-            a.diffuse = text;
-        else if (key == "specular")
-            a.specular = text;
-        else if (key == "shininess")
-            a.shininess = text;
-        else if (key == "material")
-            a.material = text;
-        else if (key == "background")
-            a.background = text;
-        else if (key == "threads")
-            a.threads = text;
-        else if (key == "max_side")
-            a.max_side = text;
-        else if (key == "max_pixels")
-            a.max_pixels = text;
-        else if (key == "backend")
-            a.backend = text;
-        else
-            throw py::type_error(
-                "render() got an unexpected keyword argument '" + glance::printable(key) +
-                "' (options: size, spp, fov, camera_pos, look_at, up, camera, blend, ior, f0, diffuse, specular, "
-                "shininess, material, shadows, polarizer, background, threads, backend, max_side, max_pixels)");
     }
-    return a;
+    try {
+        glance::complete_job(job);
+    } catch (const glance::Error& e) {
+        throw py::value_error(python_message(e));
+    }
+    return job;
 }
 
-/// render() and render_layers(): the options as the command line parses them, the render on its
-/// own thread (Ctrl-C cancels), a glance::Error as ValueError.
-glance::RenderedLayers run_render(const glance::Scene& scene, const glance::Environment& env,
-                                  const glance::cli::RenderArgs& args, std::vector<glance::Layer>* layers = nullptr) {
-    if (args.backend != "cpu" && args.backend != "gl")
-        throw py::value_error("backend: '" + glance::printable(args.backend) + "' is not cpu or gl");
+/// render() and render_layers(): the job's settings validated and its camera placed, the render
+/// on its own thread (Ctrl-C cancels), a glance::Error as ValueError.
+glance::RenderedLayers run_render(const glance::Scene& scene, const glance::Environment& env, const glance::RenderJob& job) {
     std::unique_ptr<glance::ValidSettings> settings;
-    glance::cli::RenderJob job;
     std::string warning;
     try {
-        job = glance::cli::parse_render_args(args);
-        if (layers) *layers = job.settings.film.layers;
         settings = std::make_unique<glance::ValidSettings>(job.settings);
-        warning = glance::cli::place_camera(*settings, job, scene);
+        warning = glance::place_camera(*settings, job, scene);
     } catch (const glance::Error& e) {
-        throw py::value_error(python_message(glance::cli::message_for(glance::cli::Command::Render, e)));
+        throw py::value_error(python_message(e));
     }
     // What the program prints as a warning (a file camera skipped) is a Python warning.
-    if (!warning.empty() && PyErr_WarnEx(PyExc_UserWarning, python_message(warning).c_str(), 1) != 0)
+    if (!warning.empty() && PyErr_WarnEx(PyExc_UserWarning, one_line(warning).c_str(), 1) != 0)
         throw py::error_already_set();
     std::atomic<bool> cancel{false};
     settings->set_cancel(&cancel);
@@ -870,7 +890,7 @@ glance::RenderedLayers run_render(const glance::Scene& scene, const glance::Envi
         std::atomic<bool> done{false};
         std::thread worker([&] {
             try {
-                if (args.backend == "gl") {
+                if (job.backend == glance::Backend::Gl) {
                     out.beauty = glance::render_gl(scene, env, *settings); // headless EGL (glance/gl.h)
                 } else {
                     const glance::SceneAccel accel(scene, job.settings.runtime.threads);
@@ -896,37 +916,41 @@ glance::RenderedLayers run_render(const glance::Scene& scene, const glance::Envi
         try {
             std::rethrow_exception(failure);
         } catch (const glance::Error& e) {
-            throw py::value_error(python_message(e.what()));
+            throw py::value_error(python_message(e));
         }
     }
     return out;
 }
 
 py::array_t<float> render(const glance::Scene& scene, const glance::Environment& env, const py::kwargs& options) {
-    return image_array(run_render(scene, env, render_args(options)).beauty, true);
+    return image_array(run_render(scene, env, render_job(options)).beauty, true);
 }
 
 /// The beauty and the named layers of `glance render --aov` (docs/AOV.md), as arrays by name.
 py::dict render_layers(const glance::Scene& scene, const glance::Environment& env, const py::object& layer_names,
                        const py::kwargs& options) {
-    glance::cli::RenderArgs args = render_args(options);
+    glance::RenderJob job = render_job(options);
     const py::object layers = python_values(layer_names);
-    std::string names;
+    std::vector<std::string> names;
     if (py::isinstance<py::str>(layers)) {
-        names = layers.cast<std::string>();
+        names = glance::split_list(layers.cast<std::string>());
     } else if (py::isinstance<py::sequence>(layers)) {
         for (const py::handle item : layers.cast<py::sequence>()) {
             if (!py::isinstance<py::str>(item)) throw py::value_error("layers: every item must be a layer's name");
-            names += (names.empty() ? "" : ",") + item.cast<std::string>();
+            names.push_back(item.cast<std::string>());
         }
     } else {
         throw py::value_error("layers: a layer's name or a sequence of them");
     }
-    args.aov = names;
-    if (args.backend == "gl")
+    if (job.backend == glance::Backend::Gl)
         throw py::value_error("layers: the gl backend renders the beauty only; use backend='cpu'");
-    std::vector<glance::Layer> order;
-    const glance::RenderedLayers out = run_render(scene, env, args, &order);
+    try {
+        glance::set_option(job, *glance::option("aov", glance::front::render), names); // --aov's rules
+    } catch (const glance::Error& e) {
+        throw py::value_error("layers: " + one_line(e.problem()));
+    }
+    const std::vector<glance::Layer>& order = job.settings.film.layers;
+    const glance::RenderedLayers out = run_render(scene, env, job);
     py::dict result;
     result["beauty"] = image_array(out.beauty, true);
     for (std::size_t i = 0; i < out.layers.size(); ++i)
@@ -978,7 +1002,7 @@ void write_image(const py::object& path_object, const py::object& image, float e
     const std::string path = path_arg(path_object, "path");
     check_not_an_input(path); // before the format: writing onto a model's .mtl is refused as such
     glance::WriteOptions o;
-    if (!(exposure >= glance::cli::kMinExposure && exposure <= glance::cli::kMaxExposure))
+    if (!(exposure >= glance::kMinExposure && exposure <= glance::kMaxExposure))
         throw py::value_error("exposure: " + py::str(py::float_(exposure)).cast<std::string>() +
                               " is outside [-64, 64] stops");
     o.exposure = exposure;
@@ -1114,19 +1138,7 @@ PYBIND11_MODULE(_glance, m) {
         });
 
     m.def(
-        "render", &render, "scene"_a, "env"_a,
-        "render(scene, env, **options) -> float32 H x W x 3 (x 4 with background='transparent') array of linear "
-        "radiance; with alpha, premultiplied (colour weighted by coverage, as the EXR and render_layers' layers).\n\n"
-        "Options, as `glance render`'s with snake_case names and the same defaults and checks:\n"
-        "  size=(W, H) (800, 800); spp=4; fov=40 (vertical, degrees); camera_pos=(x, y, z) and look_at=(x, y, z) "
-        "(default: framing the model); up=(0, 1, 0);\n"
-        "  blend='schlick' (a Fresnel model of the registry: exact, cook-torrance, schlick, "
-        "schlick:F90, constant:F, ...); ior=1.5 | f0=0.04 | material='gold' (one of them);\n"
-        "  diffuse=(r, g, b), specular=(r, g, b), shininess; shadows=False; background='env' | 'transparent' | "
-        "'R,G,B'; threads=0 (all cores); backend='cpu' (Embree) | 'gl' (OpenGL 3.3, headless); max_side, max_pixels.\n"
-        "The model, the map's range and rotation, and the exposure and tone map belong to Scene.load, "
-        "Environment.load and write_image.\n"
-        "The GIL is released while rendering; Ctrl-C raises KeyboardInterrupt.");
+        "render", &render, "scene"_a, "env"_a, render_doc_text().c_str());
     m.def("render_layers", &render_layers, "scene"_a, "env"_a, "layers"_a,
           "render_layers(scene, env, layers, **options) -> dict of float32 H x W x C arrays: 'beauty' (as render() "
           "returns it, premultiplied) and each layer named in layers (a name or a sequence of them, as `glance render "

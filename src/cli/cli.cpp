@@ -133,8 +133,6 @@ int run(int argc, char** argv) {
     add_render_options(*render_cmd, render_args, OptionSet::Render);
 
     RenderArgs compare_args;
-    compare_args.output = "compare.png";
-    compare_args.size = "400x400";
     std::string panels;
     bool panels_only = false;
     CLI::App* compare_cmd = app.add_subcommand("compare", "The note's four panels (constant 0.1, constant 0.5, "
@@ -254,11 +252,11 @@ int run(int argc, char** argv) {
     try {
         switch (command) {
         case Command::Info: return do_info(info_path, info_json);
-        case Command::Compare: return do_compare(compare_args, panels, panels_only);
-        case Command::View: return do_view(view_args, va);
+        case Command::Compare: return do_compare(parse_render_args(compare_args), panels, panels_only);
+        case Command::View: return do_view(parse_render_args(view_args), va);
         case Command::Fresnel: return do_fresnel(fa);
         case Command::Plot: return do_plot(pa);
-        case Command::Render: return do_render(render_args);
+        case Command::Render: return do_render(parse_render_args(render_args));
         }
     } catch (const Error& e) {
         fmt::print(stderr, "glance: error: {}\n", printable(message_for(command, e)));

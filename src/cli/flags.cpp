@@ -1,5 +1,6 @@
 // The library names the fields of its structs ("ior", "size", "fresnel"); the user knows them as
-// flags. This is the one table from one to the other, per command.
+// flags. render, compare and view spell the options table's rows (glance/options.h); fresnel and
+// plot, the program's own commands, map their few fields here.
 #include "commands.h"
 
 #include "glance/fresnel.h"
@@ -17,31 +18,8 @@ struct FieldFlag {
     std::string_view field, flag;
 };
 
-// render and compare: the fields of RenderSettings and of what loads the map and writes the image.
-constexpr std::array kRenderFlags = {
-    FieldFlag{"size", "--size"},
-    FieldFlag{"spp", "--spp"},
-    FieldFlag{"background", "--background"},
-    FieldFlag{"camera position", "--camera-pos"},
-    FieldFlag{"look-at", "--look-at"},
-    FieldFlag{"up", "--up"},
-    FieldFlag{"fov", "--fov"},
-    FieldFlag{"diffuse", "--diffuse"},
-    FieldFlag{"specular", "--specular"},
-    FieldFlag{"shininess", "--shininess"},
-    FieldFlag{"ior", "--ior"},
-    FieldFlag{"f0", "--f0"},
-    FieldFlag{"material", "--material"},
-    FieldFlag{"conductor eta", "--material"},
-    FieldFlag{"conductor k", "--material"},
-    FieldFlag{"threads", "--threads"},
-    FieldFlag{"exposure", "--exposure"},
-    FieldFlag{"tone map", "--tonemap"},
-    FieldFlag{"env rotation", "--env-rotate"},
-    FieldFlag{"polarizer", "--polarizer"},
-    FieldFlag{"aov", "--aov"},
-};
-
+// fresnel and plot, commands of the program alone: their fields and flags. (render, compare and
+// view spell the options table's keys: glance/options.h.)
 constexpr std::array kFresnelFlags = {
     FieldFlag{"fresnel", "--model"}, FieldFlag{"ior", "--ior"},           FieldFlag{"f0", "--f0"},
     FieldFlag{"f90", "--f90"},       FieldFlag{"conductor eta", "--ior"}, FieldFlag{"conductor k", "--k"},
@@ -62,25 +40,18 @@ std::string eta_range() { return fmt::format("[{:g}, {:g}]", fresnel::kMinEta, f
 std::string f0_range() { return fmt::format("[0, {:.3f}]", fresnel::kMaxF0 - 0.0005); } // rounded down: 0.996
 std::string k_range() { return fmt::format("[0, {:g}]", fresnel::kMaxK); }
 
-std::string_view flag_for(Command command, std::string_view field) {
-    switch (command) {
-    case Command::Render:
-    case Command::View:
-        if (field == "fresnel") return "--blend";
-        return lookup(kRenderFlags, field);
-    case Command::Compare:
-        if (field == "fresnel") return "--panels";
-        return lookup(kRenderFlags, field);
-    case Command::Fresnel: return lookup(kFresnelFlags, field);
-    case Command::Plot: return lookup(kPlotFlags, field);
-    case Command::Info: return {};
-    }
-    return {};
-}
-
 std::string message_for(Command command, const Error& e) {
-    const std::string_view flag = flag_for(command, e.field());
-    return flag.empty() ? e.what() : std::string(flag) + ": " + e.problem();
+    switch (command) {
+    case Command::Render: return glance::message_for(e, front::render, [](std::string_view key) { return flag_of(key); });
+    case Command::View: return glance::message_for(e, front::view, [](std::string_view key) { return flag_of(key); });
+    case Command::Compare:
+        if (e.field() == "fresnel") return "--panels: " + e.problem(); // compare's models are its panels
+        return glance::message_for(e, front::compare, [](std::string_view key) { return flag_of(key); });
+    case Command::Fresnel: return spell_error(e, [](std::string_view f) { return std::string(lookup(kFresnelFlags, f)); });
+    case Command::Plot: return spell_error(e, [](std::string_view f) { return std::string(lookup(kPlotFlags, f)); });
+    case Command::Info: return e.what();
+    }
+    return e.what();
 }
 
 } // namespace glance::cli

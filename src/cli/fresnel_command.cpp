@@ -156,67 +156,23 @@ int schlick_error_table(const FresnelArgs& a) {
     return 0;
 }
 
-// The surface a table is computed for, one entry per channel (three for a named metal).
 } // namespace
 
-FresnelSurface fresnel_surface(const FresnelArgs& a) {
-    FresnelSurface s;
-    FresnelChoice& choice = s.choice;
-    choice = parse_fresnel_model(a.model);
-    const ModelInfo& model = model_info(choice.model);
-    if (int(a.ior.has_value()) + int(a.f0.has_value()) + int(a.material.has_value()) > 1)
-        throw Error("--ior, --f0 and --material: give only one of them");
-    if (a.f90) {
-        if (model.parameter.name != "F90") throw Error("--f90: only with a model whose parameter is F90 (schlick)");
-        if (choice.given) throw Error("--f90: F90 is already given in --model " + a.model);
-        const double f90 = parse_real(*a.f90, "--f90");
-        fr::check_f90(f90, "--f90");
-        choice.given = 1;
-        choice.values = {f90, f90, f90};
-    }
-
-    // The surface: a named material, or an index (a conductor when --k is given or the model is
-    // for conductors only), or an F0.
-    const bool conductor_model = model.applies == Applies::Conductors;
-    if (a.material) {
-        const OpticalMaterial& m = find_material(*a.material);
-        if (m.conductor) {
-            s.channels = 3;
-            for (int i = 0; i < 3; ++i) s.channel[i] = {true, false, decimal(m.eta[i]), decimal(m.k[i]), 0.0};
-        } else {
-            s.channel[0] = {false, false, decimal(m.ior), 0.0, 0.0};
-        }
-    } else if (a.f0) {
-        if (conductor_model || a.k) throw Error("--f0: a conductor needs --ior and --k (or --material)");
-        const double f0 = parse_real(*a.f0, "--f0");
-        fr::check_f0(f0, "--f0");
-        s.channel[0] = {false, true, fr::ior_from_f0(f0), 0.0, f0};
-    } else {
-        const double eta = a.ior ? parse_real(*a.ior, "--ior") : 1.5;
-        fr::check_eta(eta, "--ior");
-        double k = 0.0;
-        if (a.k) {
-            k = parse_real(*a.k, "--k");
-            fr::check_k(k, "--k");
-        }
-        s.channel[0] = {conductor_model || a.k.has_value(), false, eta, k, 0.0};
-    }
-    if (a.material && a.k) throw Error("--k: a named material has its own index; give --ior and --k instead");
-    for (int i = 0; i < s.channels; ++i) {
-        fresnel_channel& c = s.channel[i];
-        if (!c.f0_given) c.f0 = c.conductor ? fr::conductor_f0(c.eta, c.k) : fr::f0_from_ior(c.eta);
-    }
-    // The model against the surface and its parameter, by the registry's rules, in double.
-    check_applies(choice.model, s.channel[0].conductor);
-    check_choice(choice);
-    for (int i = 0; i < s.channels; ++i) s.param[i] = parameter(choice, s.channel[i], i);
-    return s;
+FresnelRequest fresnel_request(const FresnelArgs& a) {
+    FresnelRequest r;
+    r.model = a.model;
+    if (a.ior) r.ior = parse_real(*a.ior, "--ior");
+    if (a.f0) r.f0 = parse_real(*a.f0, "--f0");
+    if (a.f90) r.f90 = parse_real(*a.f90, "--f90");
+    if (a.k) r.k = parse_real(*a.k, "--k");
+    r.material = a.material;
+    return r;
 }
 
 int do_fresnel(const FresnelArgs& a) {
     if (a.schlick_error) return schlick_error_table(a);
     const std::string format = format_of(a.format);
-    const FresnelSurface s = fresnel_surface(a);
+    const FresnelSurface s = fresnel_surface(fresnel_request(a));
     const FresnelChoice& choice = s.choice;
     const ModelInfo& model = model_info(choice.model);
     const std::array<double, 3>& param = s.param;

@@ -9,15 +9,14 @@
 
 namespace glance::cli {
 
-int do_view(const RenderArgs& a, const ViewArgs& v) {
-    const RenderJob job = parse_render_args(a);
+int do_view(const RenderJob& job, const ViewArgs& v) {
     ValidSettings settings(job.settings); // every setting but the camera's placement, before any file is read
     int frames = 0;
     if (v.frames) frames = parse_int(*v.frames, "--frames", 1, 1000000);
     const float spin = parse_number(v.spin, "--spin");
     if (!(std::abs(spin) <= 360.0f)) throw Error("--spin: must be in [-360, 360] degrees per frame");
     if (v.screenshot) {
-        (void)check_output_image(*v.screenshot, a, job);
+        (void)check_output_image(*v.screenshot, job);
     } else if (frames > 0) {
         throw Error("--frames: give --screenshot FILE too, for the image it writes");
     }
@@ -31,20 +30,20 @@ int do_view(const RenderArgs& a, const ViewArgs& v) {
         for (int i = 0; i < 4; ++i) p[i] = parse_number(parts[std::size_t(i)], "--drag");
         drags.push_back({p[0], p[1], p[2], p[3]});
     }
-    Scene scene = load_scene(a.model, job.read, job.settings.film.limits);
-    Environment env = load_environment(a.env, EnvRange::Hdr, job.env_rotate, job.settings.film.limits, job.read);
-    report_loading(a, scene, env);
+    Scene scene = load_scene(job.model, job.read, job.settings.film.limits);
+    Environment env = load_environment(job.env, EnvRange::Hdr, job.env_rotate, job.settings.film.limits, job.read);
+    report_loading(job, scene, env);
     if (v.screenshot) check_not_a_model_file(*v.screenshot, scene); // the files it named are known only now
     // As render places it: --frames N --screenshot is render's view.
-    if (const std::string w = place_camera(settings, job, scene); !w.empty()) warn(a.quiet, a.model + ": " + w);
+    if (const std::string w = place_camera(settings, job, scene); !w.empty()) warn(job.quiet, job.model + ": " + w);
     view::ViewJob view{.scene = std::move(scene),
-                       .model_name = a.model,
+                       .model_name = job.model,
                        .env = std::move(env),
-                       .env_name = a.env,
+                       .env_name = job.env,
                        .range = job.range,
                        .env_rotate = job.env_rotate,
                        .settings = settings.get(),
-                       .output = job.output,
+                       .output = job.write,
                        .read = job.read,
                        .frames = frames,
                        .screenshot = v.screenshot.value_or(""),
@@ -52,8 +51,8 @@ int do_view(const RenderArgs& a, const ViewArgs& v) {
                        .drops = v.drops,
                        .keys = v.keys,
                        .drags = std::move(drags),
-                       .timings = a.timings,
-                       .quiet = a.quiet};
+                       .timings = job.timings,
+                       .quiet = job.quiet};
     return view::run(std::move(view));
 }
 

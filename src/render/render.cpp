@@ -60,10 +60,9 @@ void validate_film(const Film& f) {
     if (io::exceeds_memory(need))
         throw Error("size", fmt::format("{}x{} needs about {} MiB, more than this machine can give", f.width, f.height,
                                         int(need / (1 << 20))));
-    if (f.spp < 1 || f.spp > 4096) throw Error("spp", "must be between 1 and 4096");
-    // Radiance like a map's texels: 1e6 is 30 times the built-in sun, far past any backdrop.
+    if (f.spp < 1 || f.spp > kMaxSpp) throw Error("spp", fmt::format("must be between 1 and {}", kMaxSpp));
     const glm::vec3 bg = f.background.colour;
-    if (f.background.kind == Background::Kind::Colour && !(in_unit_cube(bg / 1e6f)))
+    if (f.background.kind == Background::Kind::Colour && !(in_unit_cube(bg / kMaxBackground)))
         throw Error("background", "each component must be in [0, 1e6]");
 }
 
@@ -71,14 +70,14 @@ void validate_look(const Look& look) {
     const Material& m = look.material;
     if (!in_unit_cube(m.diffuse)) throw Error("diffuse", "each component must be in [0, 1]");
     if (!in_unit_cube(m.specular)) throw Error("specular", "each component must be in [0, 1]");
-    if (!(m.shininess >= 0.0f && m.shininess <= 1e6f)) throw Error("shininess", "must be in [0, 1e6]");
+    if (!(m.shininess >= 0.0f && m.shininess <= kMaxShininess)) throw Error("shininess", "must be in [0, 1e6]");
     // The index that describes the surface: an ior that f0 or a conductor replaces is not used,
     // so it is not checked either (a value the user never gave could not be refused sensibly).
     if (m.f0) fr::check_f0(*m.f0, "f0");
     else if (!m.conductor) fr::check_eta(m.ior, "ior");
     const FresnelParams blend = resolve_fresnel(look.fresnel, interface_of(m)); // the indices' ranges, the model's parameter and surface
     if (look.polarizer_deg) {
-        if (!std::isfinite(*look.polarizer_deg) || std::abs(*look.polarizer_deg) > 360.0f)
+        if (!std::isfinite(*look.polarizer_deg) || std::abs(*look.polarizer_deg) > kMaxPolarizerDeg)
             throw Error("polarizer", "must be an angle in degrees in [-360, 360]");
         if (!has_sp_split(blend.model))
             throw Error("polarizer", fmt::format("needs a Fresnel form with an s/p split: '{}' has none; use exact (or a "
@@ -98,7 +97,8 @@ void validate(const RenderSettings& s) {
             if (s.film.layers[i] == s.film.layers[j])
                 throw Error("aov", fmt::format("'{}' is listed twice", layer_info(s.film.layers[i]).name));
     if (!s.film.layers.empty() && s.look.aov != Aov::Shaded) throw Error("aov", "layers are rendered beside the shaded image only");
-    if (s.runtime.threads < 0 || s.runtime.threads > 1024) throw Error("threads", "must be between 0 (all cores) and 1024");
+    if (s.runtime.threads < 0 || s.runtime.threads > kMaxThreads)
+        throw Error("threads", fmt::format("must be between 0 (all cores) and {}", kMaxThreads));
 }
 
 ValidSettings::ValidSettings(RenderSettings settings) : settings_(std::move(settings)) { validate(settings_); }

@@ -15,9 +15,6 @@ namespace {
 bool finite(glm::vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 double max_abs(glm::vec3 v) { return std::max({std::abs(double(v.x)), std::abs(double(v.y)), std::abs(double(v.z))}); }
 
-// The field of view, degrees: 0.01° still frames a scene from 1.2e4 radii (inside render's
-// limit of 1e5 radii); 179° keeps tan(fov/2) at 115, so the outermost rays stay finite.
-constexpr float kMinFovDeg = 0.01f, kMaxFovDeg = 179.0f;
 // Position and look-at must differ by this fraction of their distance from the origin (about
 // eight float steps there), or the view direction is rounding noise.
 constexpr double kMinSeparation = 1e-6;

@@ -1,14 +1,16 @@
-// Which camera a render uses (glance::cli::place_camera): the model file's first, one named by
+// Which camera a render uses (glance::place_camera): the model file's first, one named by
 // --camera NAME|INDEX, or glance's framing (auto, or any other camera flag); the file camera's
-// aspect ratio sets the image height unless --size was given.
+// aspect ratio sets the image height unless --size was given. Messages as the program says them.
 #include "cli/commands.h"
 
 #include <glance/error.h>
+#include <glance/options.h>
 #include <glance/render.h>
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 
 using namespace glance;
 
@@ -29,10 +31,29 @@ Scene scene_with_cameras() {
     return s;
 }
 
-Camera placed(const cli::RenderArgs& args, const Scene& scene, int* width = nullptr, int* height = nullptr) {
-    const cli::RenderJob job = cli::parse_render_args(args);
+// The options a test gives, as the program's flags would (unset: not given).
+struct Args {
+    std::optional<std::string> size, camera, fov, up, camera_pos, look_at;
+    bool size_given = false, fov_given = false, up_given = false; // implied by the values above
+};
+
+RenderJob job_of(const Args& a) {
+    RenderJob job = default_job(front::render);
+    const std::pair<const char*, const std::optional<std::string>*> given[] = {
+        {"size", &a.size}, {"camera", &a.camera}, {"fov", &a.fov}, {"up", &a.up}, {"camera_pos", &a.camera_pos}, {"look_at", &a.look_at}};
+    for (const auto& [key, value] : given)
+        if (*value) set_option(job, *option(key, front::render), **value);
+    complete_job(job);
+    return job;
+}
+
+// An error as glance render prints it.
+std::string said(const Error& e) { return cli::message_for(cli::Command::Render, e); }
+
+Camera placed(const Args& args, const Scene& scene, int* width = nullptr, int* height = nullptr) {
+    const RenderJob job = job_of(args);
     ValidSettings settings(job.settings);
-    cli::place_camera(settings, job, scene);
+    place_camera(settings, job, scene);
     if (width) *width = settings.get().film.width;
     if (height) *height = settings.get().film.height;
     return settings.get().camera;
@@ -41,7 +62,7 @@ Camera placed(const cli::RenderArgs& args, const Scene& scene, int* width = null
 
 TEST(CameraChoice, TheFilesFirstCameraWhenNoCameraFlagIsGiven) {
     const Scene scene = scene_with_cameras();
-    cli::RenderArgs a;
+    Args a;
     int w = 0, h = 0;
     const Camera c = placed(a, scene, &w, &h);
     EXPECT_EQ(c.position, glm::vec3(0, 0, 6));
@@ -56,7 +77,7 @@ TEST(CameraChoice, TheFilesFirstCameraWhenNoCameraFlagIsGiven) {
 
 TEST(CameraChoice, ByNameByIndexOrAuto) {
     const Scene scene = scene_with_cameras();
-    cli::RenderArgs a;
+    Args a;
     a.camera = "side";
     EXPECT_EQ(placed(a, scene).position, glm::vec3(5, 0, 0));
     a.camera = "1";
@@ -69,7 +90,7 @@ TEST(CameraChoice, ByNameByIndexOrAuto) {
         placed(a, scene);
         ADD_FAILURE();
     } catch (const Error& e) {
-        const std::string m = e.what();
+        const std::string m = said(e);
         EXPECT_NE(m.find("--camera"), std::string::npos) << m;
         EXPECT_NE(m.find("'front'"), std::string::npos) << m; // the cameras it has are listed
     }
@@ -77,7 +98,7 @@ TEST(CameraChoice, ByNameByIndexOrAuto) {
 
 TEST(CameraChoice, AnotherCameraFlagMeansGlancesFraming) {
     const Scene scene = scene_with_cameras();
-    cli::RenderArgs a;
+    Args a;
     a.fov = "25";
     a.fov_given = true;
     const Camera c = placed(a, scene);
@@ -94,14 +115,14 @@ TEST(CameraChoice, ADefaultCameraThatCannotSeeTheModelGivesWayToTheFraming) {
     Scene scene = scene_with_cameras();
     scene.cameras[0].camera.position = {0, 0, 1e9f}; // valid, but 1e9 radii away
     scene.cameras[0].camera.look_at = {0, 0, 0};
-    cli::RenderArgs a;
+    Args a;
     EXPECT_EQ(placed(a, scene).position, frame_bounds(scene.bounds(), 40.0f, 1.0f).position);
     a.camera = "front"; // chosen by name: its problem is said
     try {
         placed(a, scene);
         ADD_FAILURE();
     } catch (const Error& e) {
-        EXPECT_NE(std::string(e.what()).find("--camera: the file's camera 'front'"), std::string::npos) << e.what();
+        EXPECT_NE(said(e).find("--camera: the file's camera 'front'"), std::string::npos) << e.what();
     }
 }
 
@@ -113,10 +134,10 @@ TEST(CameraChoice, ADefaultCameraWhoseAspectRatioMakesNoImageIsSkippedWithAWarni
     for (const float aspect : {1e-6f, 0.002f, 1e5f}) {
         Scene scene = scene_with_cameras();
         scene.cameras[0].aspect = aspect;
-        cli::RenderArgs a;
-        const cli::RenderJob job = cli::parse_render_args(a);
+        Args a;
+        const RenderJob job = job_of(a);
         ValidSettings settings(job.settings);
-        const std::string warning = cli::place_camera(settings, job, scene);
+        const std::string warning = place_camera(settings, job, scene);
         EXPECT_NE(warning.find("'front'"), std::string::npos) << aspect << ": " << warning;
         EXPECT_NE(warning.find("aspect ratio"), std::string::npos) << warning;
         EXPECT_EQ(settings.get().film.width, 800) << aspect;
@@ -127,14 +148,14 @@ TEST(CameraChoice, ADefaultCameraWhoseAspectRatioMakesNoImageIsSkippedWithAWarni
             placed(a, scene);
             ADD_FAILURE() << aspect;
         } catch (const Error& e) {
-            EXPECT_NE(std::string(e.what()).find("--camera: the file's camera 'front'"), std::string::npos) << e.what();
+            EXPECT_NE(said(e).find("--camera: the file's camera 'front'"), std::string::npos) << e.what();
         }
     }
     // A usable default camera gives no warning.
     const Scene scene = scene_with_cameras();
-    const cli::RenderJob job = cli::parse_render_args({});
+    const RenderJob job = job_of({});
     ValidSettings settings(job.settings);
-    EXPECT_EQ(cli::place_camera(settings, job, scene), "");
+    EXPECT_EQ(place_camera(settings, job, scene), "");
 }
 
 // Issue 22: `--up 0,0,1 --camera-pos 5,0,0 --look-at 0,0,0` was refused ("--up: must not be
@@ -147,28 +168,28 @@ TEST(CameraChoice, EveryAxisAlignedUpWorksWithCamerasValidForIt) {
     for (const glm::vec3 up : axes) {
         for (const glm::vec3 side : axes) {
             if (std::abs(glm::dot(up, side)) > 0.5f) continue; // a camera along the up axis is invalid for it
-            cli::RenderArgs a;
+            Args a;
             a.up = fmt::format("{},{},{}", up.x, up.y, up.z);
             a.up_given = true;
             a.camera_pos = fmt::format("{},{},{}", 5 * side.x, 5 * side.y, 5 * side.z);
             a.look_at = "0,0,0";
             const Camera c = placed(a, scene);
-            EXPECT_EQ(c.position, 5.0f * side) << a.up << " from " << *a.camera_pos;
+            EXPECT_EQ(c.position, 5.0f * side) << *a.up << " from " << *a.camera_pos;
             EXPECT_EQ(c.up, up);
             // Only the position: the look-at is the framing's.
             a.look_at.reset();
-            EXPECT_EQ(placed(a, scene).position, 5.0f * side) << a.up;
+            EXPECT_EQ(placed(a, scene).position, 5.0f * side) << *a.up;
         }
         // No camera flag but --up: the framing stands where the up vector allows.
-        cli::RenderArgs a;
+        Args a;
         a.up = fmt::format("{},{},{}", up.x, up.y, up.z);
         a.up_given = true;
         const Camera framed = placed(a, scene);
         const glm::vec3 view = glm::normalize(framed.look_at - framed.position);
-        EXPECT_LT(std::abs(glm::dot(view, up)), 0.1f) << a.up;
+        EXPECT_LT(std::abs(glm::dot(view, up)), 0.1f) << *a.up;
     }
     // A camera that is parallel to its up is still refused, naming --up.
-    cli::RenderArgs a;
+    Args a;
     a.up = "0,0,1";
     a.camera_pos = "0,0,5";
     a.look_at = "0,0,0";
