@@ -63,7 +63,7 @@ class Line {
     std::string_view rest() const { return trim(rest_); }
     bool done() const { return peek().empty(); }
 
-    /// A complete, finite float; a leading '+' is allowed; an underflow is 0, as in obj.cpp.
+    /// A complete, finite float; a leading '+' is allowed; an underflow is 0, as in obj_parser.cpp.
     float number(const char* statement) {
         const std::string_view t = token();
         if (t.empty()) fail(std::string(statement) + " needs a value here");

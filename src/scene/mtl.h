@@ -1,5 +1,5 @@
 // Internal to the scene module: Wavefront material libraries (.mtl), the files an OBJ names
-// with mtllib (mtl.cpp; the OBJ side is obj.cpp).
+// with mtllib (mtl.cpp; the OBJ side reads them in obj_parser.cpp and uses them in obj_build.cpp).
 #pragma once
 
 #include "glance/scene.h"
@@ -12,8 +12,8 @@
 
 namespace glance::detail {
 
-/// One newmtl block as the file states it. Its map_Kd is only a reference here: obj.cpp reads
-/// and decodes it, through the file policy, only if a face uses the material.
+/// One newmtl block as the file states it. Its map_Kd is only a reference here: obj_build.cpp
+/// reads and decodes it, through the file policy, only if a face uses the material.
 struct MtlMaterial {
     SurfaceMaterial material; ///< name, Kd, Ks, Ns, Ni, d (or 1 − Tr); base_colour_texture −1
     std::string file;         ///< the .mtl's name, for messages

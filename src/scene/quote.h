@@ -1,5 +1,5 @@
-// Internal to the scene module: how the text parsers (obj.cpp, mtl.cpp) show a token of the file
-// in a one-line message.
+// Internal to the scene module: how the text parsers (obj_parser.cpp, mtl.cpp) show a token of
+// the file in a one-line message.
 #pragma once
 
 #include <cstddef>

@@ -1,4 +1,4 @@
-// A large OBJ is read in pieces on all cores (obj.cpp, parse_text): every piece size must give
+// A large OBJ is read in pieces on all cores (obj_pieces.cpp, parse_text): every piece size must give
 // exactly what one pass over the file gives — the same meshes bit for bit, or the same error at
 // the same line — whatever the line ends, index forms and statements, and wherever they fall.
 #include "support.h"
