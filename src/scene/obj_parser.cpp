@@ -27,20 +27,24 @@ const char* const kPlural[] = {"vertices", "texture coordinates", "normals"};
 bool is_blank(char c) { return c == ' ' || c == '\t'; }
 bool is_eol(char c) { return c == '\n' || c == '\r'; }
 
+/// Calls on(word) for each blank-separated word of s, in order.
+template <class OnWord> void each_word(std::string_view s, OnWord&& on) {
+    for (std::size_t i = 0; i < s.size();) {
+        while (i < s.size() && is_blank(s[i])) ++i;
+        std::size_t j = i;
+        while (j < s.size() && !is_blank(s[j])) ++j;
+        if (j > i) on(s.substr(i, j - i));
+        i = j;
+    }
+}
+
 /// The names of a g statement (the rest of its line), joined by single spaces.
 std::string joined_names(std::string_view rest) {
     std::string name;
-    std::size_t i = 0;
-    while (i < rest.size()) {
-        while (i < rest.size() && is_blank(rest[i])) ++i;
-        std::size_t j = i;
-        while (j < rest.size() && !is_blank(rest[j])) ++j;
-        if (j > i) {
-            if (!name.empty()) name.push_back(' ');
-            name.append(rest.substr(i, j - i));
-        }
-        i = j;
-    }
+    each_word(rest, [&name](std::string_view word) {
+        if (!name.empty()) name.push_back(' ');
+        name.append(word);
+    });
     return name;
 }
 
@@ -381,13 +385,7 @@ void Parser::usemtl() {
 void Parser::mtllib() {
     const std::string_view all = rest_after(6);
     mtllib_seen_ = true;
-    for (std::size_t i = 0; i < all.size();) {
-        while (i < all.size() && is_blank(all[i])) ++i;
-        std::size_t j = i;
-        while (j < all.size() && !is_blank(all[j])) ++j;
-        if (j > i) read_library(all.substr(i, j - i));
-        i = j;
-    }
+    each_word(all, [this](std::string_view ref) { read_library(ref); });
 }
 void Parser::read_library(std::string_view ref) {
     if (!mtllib_names_.emplace(ref).second) return; // this reference was read already
