@@ -93,6 +93,8 @@ add_subdirectory(gl)
 # glance view (src/view, docs/VIEWER.md): the orbit camera's arithmetic, and the window under a
 # private Xvfb against the headless render.
 glance_test(test_view LINK glance_view view/test_orbit.cpp view/test_view.cpp)
+# The view's state (keys, drags, drops, framing, passes) without a window or OpenGL: no Xvfb.
+glance_test(test_view_state LINK glance_view view/test_view_state.cpp)
 
 # The man page (packaging/make-manpage.sh) documents every command, and renders; the bash
 # completion completes commands, options and values against the built program.
