@@ -89,7 +89,10 @@ add_library(glance_objects OBJECT
   src/scene/camera.cpp
   src/render/embree_scene.cpp
   src/render/sampling.cpp
-  src/render/render.cpp
+  src/render/settings.cpp
+  src/render/plan.cpp
+  src/render/film.cpp
+  src/render/integrator.cpp
   src/render/surface.cpp
   src/render/note_panels.cpp
   src/options/values.cpp

@@ -169,13 +169,19 @@ class GLANCE_API ValidSettings {
     void set_film_size(int width, int height);
     void set_progress(std::function<void(int, int)> progress) { settings_.runtime.progress = std::move(progress); }
     void set_cancel(const std::atomic<bool>* cancel) { settings_.runtime.cancel = cancel; }
+    /// The look's Fresnel model on its material's interface, as the checks resolved it
+    /// (resolve_fresnel(look.fresnel, interface_of(look.material))): a render plan's, once.
+    const FresnelParams& look_fresnel() const { return look_fresnel_; }
 
   private:
     RenderSettings settings_;
+    FresnelParams look_fresnel_;
 };
 
 /// The shading inputs of a look under an environment (glance/shading.h), resolved once.
 GLANCE_API ShadingInputs resolve_shading(const Look& look, const Environment& env);
+/// The same with the look's Fresnel parameters already resolved (ValidSettings::look_fresnel).
+GLANCE_API ShadingInputs resolve_shading(const Look& look, const FresnelParams& fresnel, const Environment& env);
 
 /// A scene prepared for tracing (its Embree BVH): build once, render many times. It refers to
 /// the scene, which must outlive it unchanged (Embree reads the meshes' positions and indices in

@@ -32,6 +32,10 @@
 
 namespace glance {
 
+/// The share of unpolarized light an ideal linear polarizer passes (Malus's law averaged over
+/// the angle): the Blinn-Phong layer's and the background's.
+inline constexpr float kUnpolarizedPass = 0.5f;
+
 /// Everything shade() reads, resolved once per render (resolve_shading in glance/render.h).
 struct ShadingInputs {
     glm::vec3 kd{0.0f}, ks{0.0f}; ///< Blinn-Phong diffuse and specular colours
@@ -114,8 +118,8 @@ inline ShadedLayers shade_layers_polarized(const ShadingInputs& in, glm::vec3 n,
     const float cos_a = len > 0.0f ? glm::dot(axis, s) / len : 1.0f;
     const float cos2 = std::min(cos_a * cos_a, 1.0f), sin2 = 1.0f - cos2;
     const glm::vec3 f = 0.5f * (r.s + r.p);
-    return {0.5f * (glm::vec3(1.0f) - f) * blinn_phong(in, n, v, light_visibility),
-            0.5f * (r.s * cos2 + r.p * sin2) * env_radiance_at_r};
+    return {kUnpolarizedPass * (glm::vec3(1.0f) - f) * blinn_phong(in, n, v, light_visibility),
+            kUnpolarizedPass * (r.s * cos2 + r.p * sin2) * env_radiance_at_r};
 }
 
 /// The colour seen through the polarizer (arguments as shade_layers_polarized).

@@ -1,4 +1,4 @@
-// The camera, the light's box and the sample offsets of camera.h.
+// The jittered projection and the light's box of camera.h.
 #include "gl/camera.h"
 
 #include "glance/angles.h"
@@ -10,14 +10,8 @@
 
 namespace glance::gl_detail {
 
-Frame camera_frame(const Camera& cam, const Film& film) {
-    const glm::dvec3 wd = glm::normalize(glm::dvec3(cam.position) - glm::dvec3(cam.look_at));
-    const glm::dvec3 ud = glm::normalize(glm::cross(glm::dvec3(cam.up), wd));
-    return {cam.position, glm::vec3(ud), glm::vec3(glm::cross(wd, ud)), glm::vec3(wd),
-            std::tan(radians(0.5f * cam.fov_deg)), float(film.width) / float(film.height)};
-}
-
-glm::mat4 view_projection(const Frame& f, const Bounds& b, int width, int height, glm::vec2 jitter) {
+glm::mat4 view_projection(const PinholeCamera& f, const Bounds& b, glm::vec2 jitter) {
+    const int width = f.width, height = f.height;
     const glm::dvec3 o(f.origin), c(b.center());
     const double r = std::max(double(b.radius()), 1e-6 * std::max(1.0, glm::length(c)));
     const double d = glm::length(c - o);
@@ -63,27 +57,6 @@ LightBox light_box(glm::vec3 light, const Bounds& b) {
     m[3][2] = glm::dot(l, c) / r;
     return {glm::mat4(m), glm::vec3(c + r * l), glm::vec3(r * u), glm::vec3(r * v), float(2.0 * r / kShadowMapSize),
             float(0.5 / r)};
-}
-
-std::vector<glm::vec2> sample_offsets(int n) {
-    if (n == 1) return {{0.5f, 0.5f}};
-    const auto hash = [](std::uint32_t x) {
-        const std::uint32_t state = x * 747796405u + 2891336453u;
-        const std::uint32_t word = ((state >> ((state >> 28u) + 4u)) ^ state) * 277803737u;
-        return (word >> 22u) ^ word;
-    };
-    const auto unit = [](std::uint32_t x) { return float(x >> 8) * (1.0f / 16777216.0f); };
-    std::vector<glm::vec2> s(static_cast<std::size_t>(n));
-    const int root = int(std::lround(std::sqrt(float(n))));
-    std::vector<int> perm(static_cast<std::size_t>(n));
-    for (int k = 0; k < n; ++k) perm[std::size_t(k)] = k;
-    for (int k = n - 1; k > 0; --k) std::swap(perm[std::size_t(k)], perm[hash(0x51ed27u + std::uint32_t(k)) % std::uint32_t(k + 1)]);
-    for (int k = 0; k < n; ++k) {
-        const float jx = unit(hash(std::uint32_t(k) * 2u + 1u)), jy = unit(hash((std::uint32_t(k) * 2u + 2u) * 0x9e3779b9u));
-        s[std::size_t(k)] = root * root == n ? glm::vec2((float(k % root) + jx) / float(root), (float(k / root) + jy) / float(root))
-                                             : glm::vec2((float(k) + jx) / float(n), (float(perm[std::size_t(k)]) + jy) / float(n));
-    }
-    return s;
 }
 
 } // namespace glance::gl_detail

@@ -20,7 +20,7 @@ namespace glance::gl_detail {
 struct PassUniforms {
     ShadingInputs shading;        ///< the look's (a file material's pass replaces it)
     FresnelParams schlick, exact; ///< Aov::SchlickError's two forms
-    Frame camera;
+    PinholeCamera camera;
     glm::vec2 film, jitter;
     glm::mat4 view_projection;
     LightBox light;

@@ -1,11 +1,13 @@
 // glance::GlRenderer (glance/gl.h, docs/GL.md): the OpenGL backend's passes in a context the
 // caller owns. Each call checks everything and makes what it needs aside (scene.h, targets.h,
-// programs.h), then commits and draws (passes.h). The shading inputs, the map, the camera frame
-// and the meshes come from the CPU's code and data (resolve_shading, Environment::image, Scene);
-// the shaders are those of shaders/ and shaders/gl/, built in.
+// programs.h), then commits and draws (passes.h). What each pass reads is the render plan the CPU
+// renderer reads too (glance/plan.h: the camera, the shading inputs, the file materials, the
+// output variable's forms, the polarizer, the sample pattern), with the map and the meshes as the
+// CPU has them (Environment::image, Scene); the shaders are those of shaders/ and shaders/gl/.
 #include "glance/gl.h"
 
 #include "glance/error.h"
+#include "glance/plan.h"
 #include "glance/surface.h"
 #include "gl/allocation.h"
 #include "gl/camera.h"
@@ -103,13 +105,9 @@ void GlRenderer::render_pass(const ValidSettings& valid, int k) {
     if (resize && k != 0) throw Error("spp", "a new film size starts at pass 0");
     if (film.width > r.max_film || film.height > r.max_film)
         throw Error("size", "wider or taller than this OpenGL's " + std::to_string(r.max_film) + " pixels");
-    check_camera_placement(s.camera, r.scene.bounds);
-    const ShadingInputs shading = resolve_shading(s.look, *r.env);
-    const Interface surface_interface = interface_of(s.look.material);
-    const FresnelParams schlick = resolve_fresnel({FresnelModel::Schlick}, surface_interface);
-    const FresnelParams exact = resolve_fresnel({FresnelModel::Exact}, surface_interface);
-    const std::vector<ResolvedSurface> surfaces = resolve_surfaces(r.scene.surfaces, s.look, shading);
-    const Frame cam = camera_frame(s.camera, film);
+    const RenderPlan plan = plan_render(valid, *r.env, r.scene.surfaces, r.scene.bounds);
+    const ShadingInputs& shading = plan.look;
+    const std::vector<ResolvedSurface>& surfaces = plan.surfaces;
     const LightBox light = light_box(shading.light_direction, r.scene.bounds);
     const bool transparent = film.background.kind == Background::Kind::Transparent;
 
@@ -155,17 +153,16 @@ void GlRenderer::render_pass(const ValidSettings& valid, int k) {
     glBindTexture(GL_TEXTURE_2D, r.env_texture->id);
     glViewport(0, 0, film.width, film.height);
 
-    const glm::vec2 jitter = sample_offsets(film.spp)[std::size_t(k)];
-    const double a = double(s.look.polarizer_deg.value_or(0.0f)) * std::numbers::pi / 180.0;
+    const glm::vec2 jitter = shared_pattern(film.spp)[std::size_t(k)];
     const PassUniforms u{shading,
-                         schlick,
-                         exact,
-                         cam,
+                         plan.aov.schlick,
+                         plan.aov.exact,
+                         plan.camera,
                          glm::vec2(float(film.width), float(film.height)),
                          jitter,
-                         view_projection(cam, r.scene.bounds, film.width, film.height, jitter),
+                         view_projection(plan.camera, r.scene.bounds, jitter),
                          light,
-                         glm::vec2(float(std::cos(a)), float(std::sin(a)))};
+                         glm::vec2(plan.polarizer.cos_t, plan.polarizer.sin_t)};
     draw_gbuffer(t, r.programs, r.scene, u, r.empty_vao.id);
     draw_shading(t, shade_programs, background_program, r.scene, surfaces, u, film, transparent, k, r.empty_vao.id);
     if (const GLenum e = glGetError(); e != GL_NO_ERROR) {

@@ -107,7 +107,7 @@ std::vector<ResolvedSurface> resolve_surfaces(const Scene& scene, const Look& lo
         r.f0_dielectric = glm::vec3(ior_zero ? 1.0f : float(fresnel::f0_from_ior(double(ior))));
         if (keep.surface) { // --ior, --f0 or --material: the look's surface, and no metal of the file's
             r.metallic = 0.0f;
-            r.f0_dielectric = interface_of(look.material).f0;
+            r.f0_dielectric = base.fresnel.surface.f0; // the look's interface, resolved once
         }
         if (!keep.surface) {
             if (ior_zero || r.metallic > 0.0f) {
