@@ -1,14 +1,15 @@
 // glance/fresnel_model.h — the registry of Fresnel models: each one listed once, with its name,
-// its parameter and that parameter's range, and the surfaces it applies to. Every user of a
-// model — render's blend, compare's panels, `glance fresnel`, `glance plot`, the help texts —
-// takes its grammar, validation and dispatch from here; the formulas live in glance/fresnel.h.
+// its parameter, that parameter's range and default, the surfaces it applies to, whether it
+// splits into s and p, and how the plot draws it. Every user of a model — render's blend,
+// compare's panels, `glance fresnel`, `glance plot`, the help texts, the GLSL constants — takes
+// its grammar, validation, defaults and dispatch from here; the formulas live in glance/fresnel.h.
 //
 // A model is written "name" or "name:PARAM" (e.g. "schlick:0.8", "f82-tint:0.9,0.8,0.7"). The
 // surface is an Interface: a dielectric (a real relative index eta, or only its F0) or a
 // conductor (a complex index eta + ik per RGB channel). reflectance() gives F per channel.
 //
-// To add a model: a form in fresnel.h, an enumerator here, a row in kModels (fresnel_model.cpp)
-// and a case in reflectance() below; every command picks it up (docs/ARCHITECTURE.md).
+// To add a model: a form in fresnel.h, an enumerator here, a row in kFresnelModels below and a
+// case in reflectance(); every command picks it up (docs/ARCHITECTURE.md).
 #pragma once
 
 #include "glance/export.h"
@@ -17,6 +18,7 @@
 #include <glm/vec3.hpp>
 
 #include <array>
+#include <cstddef>
 #include <span>
 #include <string>
 #include <string_view>
@@ -35,7 +37,18 @@ struct ModelParameter {
     double lo = 0.0, hi = 0.0;
     bool required = false;
     bool per_channel = false; ///< accepts "r,g,b" as well as one number
-    std::string_view default_text; ///< what an omitted parameter means, for help texts
+    /// An omitted parameter's value, for every surface (F90 = 1; 0 for the models without one) ...
+    double default_value = 0.0;
+    /// ... unless it is fitted to the channel's exact curve by this (the F82 tint: fresnel::f82_tint_fit).
+    double (*fit)(double eta, double k) = nullptr;
+};
+
+/// How `glance plot --models` draws a model (at its default parameter) beside the others.
+enum class PlotRole {
+    None,          ///< not drawn: constant has no curve, and exact draws a conductor's
+    Reference,     ///< the exact curve: a solid line with its s and p parts dashed (a polarized model)
+    Coincident,    ///< equal to the reference where it applies: a thin dark line over it (Cook-Torrance)
+    Approximation, ///< a lighter solid line beside the reference (Schlick, F82-tint)
 };
 
 struct GLANCE_API ModelInfo {
@@ -45,17 +58,54 @@ struct GLANCE_API ModelInfo {
     std::string_view summary; ///< one line for help texts
     std::string_view reference;
     Applies applies;
-    bool polarized; ///< reflectance_sp() gives its s and p parts
+    /// It splits F into s and p parts, (R_s + R_p) / 2 (reflectance_sp gives them; a polarizing
+    /// filter needs them): the one statement of which models do.
+    bool polarized;
     ModelParameter parameter;
-    bool plotted;   ///< drawn by `glance plot --models` (at its default parameter)
-    bool has_parameter() const { return !parameter.name.empty(); }
+    PlotRole plot;
+    constexpr bool has_parameter() const { return !parameter.name.empty(); }
     /// "name", "name[:P]" or "name:P", as help texts show it.
     std::string syntax() const;
 };
 
+/// The registry: one row per model, in the order of the enum and of the help texts.
+inline constexpr std::array<ModelInfo, 6> kFresnelModels = {{
+    {FresnelModel::Constant, "constant", "constant", "a constant blend, the note's images (a) and (b)", "Olano 2010",
+     Applies::Both, false, {"K", "the blend factor", 0.0, 1.0, true, false}, PlotRole::None},
+    {FresnelModel::Exact, "exact", "exact Fresnel", "exact unpolarized Fresnel: s and p by Snell's law with TIR; complex for a conductor",
+     "Born & Wolf, Principles of Optics, 1.5.2 and 14.2", Applies::Both, true, {}, PlotRole::Reference},
+    {FresnelModel::CookTorrance, "cook-torrance", "Cook-Torrance", "Cook and Torrance's closed form, g = sqrt(eta^2 + c^2 - 1)",
+     "Cook & Torrance 1982, ACM TOG 1(1)", Applies::Dielectrics, false, {}, PlotRole::Coincident},
+    {FresnelModel::Schlick, "schlick", "Schlick", "Schlick's approximation F0 + (F90 - F0)(1 - c)^5",
+     "Schlick 1994, Eq. 24; F90 as Filament F_Schlick", Applies::Both, false,
+     {"F90", "the reflectance at 90 degrees", 0.0, fresnel::kMaxF90, false, false, 1.0}, PlotRole::Approximation},
+    {FresnelModel::Conductor, "conductor", "exact conductor", "exact Fresnel for a complex index eta + ik",
+     "Born & Wolf 14.2; Lagarde 2013", Applies::Conductors, true, {}, PlotRole::None},
+    {FresnelModel::F82Tint, "f82-tint", "F82-tint", "Schlick with a tint at 82 degrees, for metals",
+     "Hoffman 2019, Fresnel Equations Considered Harmful; Cycles 4, Adobe/Autodesk standard surface", Applies::Conductors, false,
+     {"TINT", "F(82 deg) / Schlick(82 deg), one number or r,g,b", 0.0, fresnel::kMaxTint, false, true, 0.0,
+      &fresnel::f82_tint_fit},
+     PlotRole::Approximation},
+}};
+
+/// A model's row (a constant expression: the table is in the enum's order).
+constexpr const ModelInfo& model_info(FresnelModel model) { return kFresnelModels[std::size_t(model)]; }
+
+namespace detail {
+constexpr bool registry_is_consistent() {
+    for (std::size_t i = 0; i < kFresnelModels.size(); ++i) {
+        const ModelInfo& m = kFresnelModels[i];
+        if (m.id != FresnelModel(i)) return false;                              // model_info indexes by the enum
+        if (m.plot == PlotRole::Reference && !m.polarized) return false;       // the plot dashes its s and p
+        if (m.parameter.fit && (m.parameter.required || !m.has_parameter())) return false; // a fit is a default
+    }
+    return true;
+}
+static_assert(registry_is_consistent(), "kFresnelModels: a row out of the enum's order, or a row that contradicts itself");
+} // namespace detail
+
 /// Every model, in the order help texts list them.
-GLANCE_API std::span<const ModelInfo> fresnel_models();
-GLANCE_API const ModelInfo& model_info(FresnelModel model);
+constexpr std::span<const ModelInfo> fresnel_models() { return kFresnelModels; }
 /// "constant:K | exact | cook-torrance | schlick[:F90] | conductor | f82-tint[:TINT]".
 GLANCE_API std::string model_syntax_list(std::string_view separator = " | ");
 /// One line per model (no final newline): syntax, summary, what it applies to, its parameter's range and default.
@@ -107,9 +157,8 @@ struct FresnelParams {
     glm::vec3 param{1.0f}; ///< K, F90 or the F82 tint per channel (unused by the others)
 };
 
-/// Checks that the model applies to the surface (field "fresnel") and fills the defaults of an
-/// omitted parameter: F90 = 1; the F82 tint fitted to the conductor's exact curve per channel
-/// (fresnel::f82_tint_fit).
+/// Checks that the model applies to the surface (field "fresnel") and fills the default of an
+/// omitted parameter per channel (parameter(): the registry's default_value or fit).
 GLANCE_API FresnelParams resolve_fresnel(const FresnelChoice& choice, const Interface& surface);
 
 /// One channel of a surface, in the precision of the caller (float renders, double tables).
@@ -120,14 +169,15 @@ template <class T> struct ChannelInterface {
 };
 
 /// The model's parameter for channel i: the value given (one number serves all channels), or
-/// the default of an omitted one: F90 = 1, the F82 tint fitted to the channel's exact curve
-/// (fresnel::f82_tint_fit), 0 for the models without one. The choice is check_choice()'d.
+/// the registry's default of an omitted one: fitted to the channel's exact curve where the
+/// parameter has a fit (the F82 tint), else its default_value (F90 = 1; 0 for the models without
+/// one). The choice is check_choice()'d.
 template <class T> T parameter(const FresnelChoice& choice, const ChannelInterface<T>& s, int i) {
     if (choice.given == 3) return T(choice.values[std::size_t(i)]);
     if (choice.given == 1) return T(choice.values[0]);
-    if (choice.model == FresnelModel::F82Tint) return T(fresnel::f82_tint_fit(double(s.eta), double(s.k)));
-    if (choice.model == FresnelModel::Schlick) return T(1);
-    return T(0);
+    const ModelParameter& p = model_info(choice.model).parameter;
+    if (p.fit) return T(p.fit(double(s.eta), double(s.k)));
+    return T(p.default_value);
 }
 
 /// F of one channel for c = N·V (the model's dispatch, written once). Models that do not apply
@@ -148,10 +198,11 @@ template <class T> T reflectance(FresnelModel model, T param, const ChannelInter
     return T(0);
 }
 
-/// s and p parts for the polarized models (exact, conductor); {F, F} for the others.
+/// s and p parts for the registry's polarized models (exact Fresnel's, by Snell's law or the
+/// complex index); {F, F} for the others.
 template <class T> fresnel::Polarized<T> reflectance_sp(FresnelModel model, T param, const ChannelInterface<T>& s, T c) {
     namespace fr = glance::fresnel;
-    if (model == FresnelModel::Exact || model == FresnelModel::Conductor)
+    if (model_info(model).polarized)
         return s.conductor ? fr::conductor_sp(c, s.eta, s.k) : fr::dielectric_sp(c, s.eta);
     const T f = reflectance(model, param, s, c);
     return {f, f};
@@ -170,10 +221,11 @@ inline glm::vec3 reflectance(const FresnelParams& p, float c) {
     return f;
 }
 
-/// Whether the model splits F into s and p parts (exact, conductor): what a polarizing filter needs.
-constexpr bool has_sp_split(FresnelModel model) { return model == FresnelModel::Exact || model == FresnelModel::Conductor; }
+/// model_info(model).polarized under its former name, only for src/view's calls until they read
+/// the registry themselves; new code reads ModelInfo::polarized.
+constexpr bool has_sp_split(FresnelModel model) { return model_info(model).polarized; }
 
-/// R_s and R_p per channel for c = N·V (models with has_sp_split; the others give {F, F}).
+/// R_s and R_p per channel for c = N·V (ModelInfo::polarized models; the others give {F, F}).
 inline fresnel::Polarized<glm::vec3> reflectance_sp(const FresnelParams& p, float c) {
     fresnel::Polarized<glm::vec3> r;
     for (int i = 0; i < 3; ++i) {

@@ -53,8 +53,8 @@ struct Form {
 };
 
 double f(const Curve& c, const Form& form, double cos) { return reflectance(form.model, form.param, c.surface, cos); }
-double exact(const Curve& c, double cos) { return reflectance(FresnelModel::Exact, 0.0, c.surface, cos); }
-double schlick(const Curve& c, double cos) { return reflectance(FresnelModel::Schlick, 1.0, c.surface, cos); }
+double exact(const Curve& c, double cos) { return f(c, Form(FresnelModel::Exact, c), cos); }
+double schlick(const Curve& c, double cos) { return f(c, Form(FresnelModel::Schlick, c), cos); } // F90 = its default, 1
 
 struct Frame {
     float x0, x1, y0, y1; // pixels
@@ -113,24 +113,28 @@ void draw(Canvas& cv, const std::vector<Curve>& curves, const std::vector<Fresne
     for (std::size_t index = 0; index < curves.size(); ++index) {
         const Curve& c = curves[index];
         const glm::vec3 light = glm::mix(c.colour, glm::vec3(1.0f), 0.45f);
-        // Each model at its default parameter: a polarized one solid with s and p dashed, the
-        // approximations lighter (Cook-Torrance, equal to exact, thin and dark over it).
+        // Each model at its default parameter, drawn as its registry row's plot role says.
         for (const FresnelModel m : models) {
             const ModelInfo& info = model_info(m);
             if (!applies_to(m, c.conductor())) continue;
             const Form form(m, c);
-            if (info.polarized) {
+            switch (info.plot) {
+            case PlotRole::Reference:
                 cv.polyline(sampled(top, [&](double x) { return reflectance_sp(m, form.param, c.surface, x).s; }), c.colour, 1.0f, true);
                 cv.polyline(sampled(top, [&](double x) { return reflectance_sp(m, form.param, c.surface, x).p; }), c.colour, 1.0f, true);
                 cv.polyline(sampled(top, [&](double x) { return f(c, form, x); }), c.colour, 2.2f, false);
                 legend(c.name + " " + std::string(info.name), c.colour, 2.2f, false);
                 legend(c.name + " s and p", c.colour, 1.0f, true);
-            } else if (m == FresnelModel::CookTorrance) {
+                break;
+            case PlotRole::Coincident:
                 cv.polyline(sampled(top, [&](double x) { return f(c, form, x); }), kInk, 0.8f, false);
                 legend(c.name + " " + std::string(info.label), kInk, 0.8f, false);
-            } else {
+                break;
+            case PlotRole::Approximation:
                 cv.polyline(sampled(top, [&](double x) { return f(c, form, x); }), light, 2.2f, false);
                 legend(c.name + " " + std::string(info.label), light, 2.2f, false);
+                break;
+            case PlotRole::None: break; // refused by do_plot
             }
         }
         cv.polyline(sampled(bottom, [&](double x) { return schlick(c, x) - exact(c, x); }), c.colour, 1.6f, false);
@@ -158,7 +162,7 @@ int do_plot(const PlotArgs& a) {
     for (const std::string& name : split_model_list(a.models)) {
         const FresnelChoice c = parse_fresnel_model(name);
         if (c.given) throw Error("--models: '" + name.substr(0, 40) + "': the plot draws each model at its default parameter");
-        if (!model_info(c.model).plotted)
+        if (model_info(c.model).plot == PlotRole::None)
             throw Error("--models: '" + name.substr(0, 40) + "' is not plotted (constant has no curve; exact covers conductors)");
         if (std::find(models.begin(), models.end(), c.model) == models.end()) models.push_back(c.model);
     }

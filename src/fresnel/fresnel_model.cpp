@@ -1,10 +1,9 @@
-// The registry of Fresnel models (glance/fresnel_model.h): one row per model.
+// The registry of Fresnel models (glance/fresnel_model.h, kFresnelModels): its grammar, checks and help texts.
 #include "glance/fresnel_model.h"
 
 #include "glance/error.h"
 
 #include <algorithm>
-#include <cassert>
 #include <charconv>
 #include <cmath>
 
@@ -14,33 +13,16 @@ namespace {
 
 namespace fr = glance::fresnel;
 
-constexpr ModelParameter kNoParameter{};
-
-constexpr std::array kModels = {
-    ModelInfo{FresnelModel::Constant, "constant", "constant", "a constant blend, the note's images (a) and (b)", "Olano 2010",
-              Applies::Both, false, {"K", "the blend factor", 0.0, 1.0, true, false, ""}, false},
-    ModelInfo{FresnelModel::Exact, "exact", "exact Fresnel",
-              "exact unpolarized Fresnel: s and p by Snell's law with TIR; complex for a conductor",
-              "Born & Wolf, Principles of Optics, 1.5.2 and 14.2", Applies::Both, true, kNoParameter, true},
-    ModelInfo{FresnelModel::CookTorrance, "cook-torrance", "Cook-Torrance", "Cook and Torrance's closed form, g = sqrt(eta^2 + c^2 - 1)",
-              "Cook & Torrance 1982, ACM TOG 1(1)", Applies::Dielectrics, false, kNoParameter, true},
-    ModelInfo{FresnelModel::Schlick, "schlick", "Schlick", "Schlick's approximation F0 + (F90 - F0)(1 - c)^5",
-              "Schlick 1994, Eq. 24; F90 as Filament F_Schlick", Applies::Both, false,
-              {"F90", "the reflectance at 90 degrees", 0.0, fr::kMaxF90, false, false, "1"}, true},
-    ModelInfo{FresnelModel::Conductor, "conductor", "exact conductor", "exact Fresnel for a complex index eta + ik",
-              "Born & Wolf 14.2; Lagarde 2013", Applies::Conductors, true, kNoParameter, false},
-    ModelInfo{FresnelModel::F82Tint, "f82-tint", "F82-tint", "Schlick with a tint at 82 degrees, for metals",
-              "Hoffman 2019, Fresnel Equations Considered Harmful; Cycles 4, Adobe/Autodesk standard surface",
-              Applies::Conductors, false,
-              {"TINT", "F(82 deg) / Schlick(82 deg), one number or r,g,b", 0.0, fr::kMaxTint, false, true,
-               "fitted to the exact curve"},
-              true},
-};
-
 std::string number_text(double v) {
     char buf[32];
     const auto r = std::to_chars(buf, buf + sizeof buf, v);
     return std::string(buf, r.ptr);
+}
+
+// What an omitted parameter means, for help texts: ", default 1", ", default fitted to the exact curve".
+std::string default_text(const ModelParameter& p) {
+    if (p.required) return "";
+    return ", default " + (p.fit ? std::string("fitted to the exact curve") : number_text(p.default_value));
 }
 
 std::string_view applies_text(Applies a) {
@@ -70,25 +52,17 @@ std::string ModelInfo::syntax() const {
     return std::string(name) + (parameter.required ? ":" + p : "[:" + p + "]");
 }
 
-std::span<const ModelInfo> fresnel_models() { return kModels; }
-
 std::string model_help() {
     std::string out;
-    for (const ModelInfo& m : kModels) {
+    for (const ModelInfo& m : kFresnelModels) {
         if (!out.empty()) out += "\n";
         out += "  " + m.syntax() + ": " + std::string(m.summary) + " (" + std::string(applies_text(m.applies));
         if (m.has_parameter())
             out += "; " + std::string(m.parameter.name) + " in [" + number_text(m.parameter.lo) + ", " + number_text(m.parameter.hi) +
-                   "]" + (m.parameter.default_text.empty() ? "" : ", default " + std::string(m.parameter.default_text));
+                   "]" + default_text(m.parameter);
         out += ")";
     }
     return out;
-}
-
-const ModelInfo& model_info(FresnelModel model) {
-    const auto it = std::find_if(kModels.begin(), kModels.end(), [&](const ModelInfo& m) { return m.id == model; });
-    assert(it != kModels.end() && "every FresnelModel has a row in kModels");
-    return *it;
 }
 
 bool applies_to(FresnelModel model, bool conductor) {
@@ -112,15 +86,15 @@ void check_choice(const FresnelChoice& choice) {
 
 std::string model_syntax_list(std::string_view separator) {
     std::string out;
-    for (const ModelInfo& m : kModels) out += (out.empty() ? "" : std::string(separator)) + m.syntax();
+    for (const ModelInfo& m : kFresnelModels) out += (out.empty() ? "" : std::string(separator)) + m.syntax();
     return out;
 }
 
 FresnelChoice parse_fresnel_model(std::string_view spec) {
     const auto colon = spec.find(':');
     const std::string_view name = spec.substr(0, colon);
-    const auto it = std::find_if(kModels.begin(), kModels.end(), [&](const ModelInfo& m) { return m.name == name; });
-    if (it == kModels.end())
+    const auto it = std::find_if(kFresnelModels.begin(), kFresnelModels.end(), [&](const ModelInfo& m) { return m.name == name; });
+    if (it == kFresnelModels.end())
         throw Error("fresnel", "unknown model '" + std::string(spec.substr(0, 64)) + "' (valid: " + model_syntax_list(", ") + ")");
     const ModelInfo& m = *it;
     FresnelChoice c;

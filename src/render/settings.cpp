@@ -64,7 +64,7 @@ FresnelParams validate_look(const Look& look) {
     if (look.polarizer_deg) {
         if (!std::isfinite(*look.polarizer_deg) || std::abs(*look.polarizer_deg) > kMaxPolarizerDeg)
             throw Error("polarizer", "must be an angle in degrees in [-360, 360]");
-        if (!has_sp_split(blend.model))
+        if (!model_info(blend.model).polarized)
             throw Error("polarizer", fmt::format("needs a Fresnel form with an s/p split: '{}' has none; use exact (or a "
                                                  "conductor, such as the named material gold)",
                                                  model_info(blend.model).name));

@@ -116,7 +116,7 @@ std::vector<ResolvedSurface> resolve_surfaces(const Scene& scene, const Look& lo
                 // The render's own form at the file's index (its parameter, checked for this surface).
                 r.shading.fresnel = resolve_fresnel(look.fresnel, dielectric_interface(ior));
             }
-            if (look.polarizer_deg && !has_sp_split(r.shading.fresnel.model))
+            if (look.polarizer_deg && !model_info(r.shading.fresnel.model).polarized)
                 throw fail("is metallic (Schlick's form on its base colour), which has no s/p split for the polarizing "
                            "filter; give the surface as a named material or an ior");
         }
