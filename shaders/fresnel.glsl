@@ -255,9 +255,10 @@ float reflectance(int model, float param, ChannelInterface s, float c) {
     return 0.0;
 }
 
-/// s and p parts for the polarized models (exact, conductor); {F, F} for the others.
+/// s and p parts for the polarized models (FRESNEL_MODEL_POLARIZED_MASK, the registry's
+/// ModelInfo::polarized: exact, conductor); {F, F} for the others.
 Polarized reflectance_sp(int model, float param, ChannelInterface s, float c) {
-    if (model == FRESNEL_MODEL_EXACT || model == FRESNEL_MODEL_CONDUCTOR)
+    if (((FRESNEL_MODEL_POLARIZED_MASK >> model) & 1) != 0)
         return s.conductor ? conductor_sp(c, s.eta, s.k) : dielectric_sp(c, s.eta);
     float f = reflectance(model, param, s, c);
     return Polarized(f, f);

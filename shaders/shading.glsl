@@ -82,8 +82,9 @@ vec3 polarizer_axis(vec3 right, vec3 up, vec3 v, float cos_t, float sin_t) {
 }
 
 /// shade_layers() seen through the polarizer whose axis polarizer_axis() gave for this ray
-/// (shading.h's shade_layers_polarized): the Blinn-Phong layer passes at 1/2, the mirror layer as
-/// 1/2 (R_s cos^2 alpha + R_p sin^2 alpha) Env(r), cos alpha = axis . normalize(n x v).
+/// (shading.h's shade_layers_polarized): the Blinn-Phong layer passes at UNPOLARIZED_PASS (1/2,
+/// shading.h's kUnpolarizedPass in constants.glsl), the mirror layer as
+/// UNPOLARIZED_PASS (R_s cos^2 alpha + R_p sin^2 alpha) Env(r), cos alpha = axis . normalize(n x v).
 ShadedLayers shade_layers_polarized(ShadingInputs inputs, vec3 n, vec3 v, vec3 env_radiance_at_r, float light_visibility,
                                     vec3 axis) {
     vec3 rs, rp;
@@ -93,8 +94,8 @@ ShadedLayers shade_layers_polarized(ShadingInputs inputs, vec3 n, vec3 v, vec3 e
     float cos_a = len > 0.0 ? dot(axis, s) / len : 1.0;
     float cos2 = min(cos_a * cos_a, 1.0), sin2 = 1.0 - cos2;
     vec3 f = 0.5 * (rs + rp);
-    return ShadedLayers(0.5 * (vec3(1.0) - f) * blinn_phong(inputs, n, v, light_visibility),
-                        0.5 * (rs * cos2 + rp * sin2) * env_radiance_at_r);
+    return ShadedLayers(UNPOLARIZED_PASS * (vec3(1.0) - f) * blinn_phong(inputs, n, v, light_visibility),
+                        UNPOLARIZED_PASS * (rs * cos2 + rp * sin2) * env_radiance_at_r);
 }
 
 /// The colour seen through the polarizer (arguments as shade_layers_polarized).

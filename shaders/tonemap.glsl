@@ -3,8 +3,8 @@
 // constants.glsl (TONE_MAP_*: int(glance::ToneMap::X)).
 
 // Every operator reaches 1.0 long before 2^32, so clamping the input there changes no result and
-// keeps ACES's x^2 far inside float's range (tonemap.cpp's kToneMapInputMax).
-const float kToneMapInputMax = 4294967296.0;
+// keeps ACES's x^2 far inside float's range (glance/image.h's kToneMapInputMax, constants.glsl).
+const float kToneMapInputMax = TONE_MAP_INPUT_MAX;
 
 /// glance::tone_map: negatives and NaN to 0; none clamps at 1; Reinhard et al. 2002, Eq. 3;
 /// K. Narkowicz 2015, "ACES Filmic Tone Mapping Curve", with input scale 0.6.

@@ -64,6 +64,8 @@ GLANCE_API Image decode_image(const std::vector<unsigned char>& bytes, const std
 GLANCE_API bool is_image_data(const std::vector<unsigned char>& bytes);
 
 enum class ToneMap { None, Reinhard, Aces };
+/// tone_map()'s inputs above 2^32 are taken as 2^32 (no operator's result changes; ACES's x² stays finite).
+inline constexpr float kToneMapInputMax = 0x1p32f;
 
 /// Parses "none", "reinhard", "aces"; throws glance::Error otherwise.
 GLANCE_API ToneMap parse_tone_map(std::string_view name);

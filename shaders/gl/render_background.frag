@@ -16,6 +16,6 @@ void main() {
     vec3 colour = vec3(0.0);
     if (GLANCE_BACKGROUND == BACKGROUND_ENVIRONMENT) colour = env_radiance(u_env, u_shading.map_cos, u_shading.map_sin, camera_ray());
     else if (GLANCE_BACKGROUND == BACKGROUND_COLOUR) colour = u_background_colour;
-    if (GLANCE_POLARIZER == 1) colour *= 0.5; // unpolarized light through the filter
+    if (GLANCE_POLARIZER == 1) colour *= UNPOLARIZED_PASS; // unpolarized light through the filter
     frag_colour = vec4(colour, 0.0);
 }

@@ -1,5 +1,6 @@
-// glance_glsl_constants: prints the GLSL header of the ids and array sizes the shaders share
+// glance_glsl_constants: prints the GLSL header of the ids, array sizes and numbers the shaders share
 // with the C++, from the C++ itself, so that no number is written on both sides (issue 23).
+// Numbers are printed so that GLSL reads back the C++'s float exactly (checked here).
 // Run at build time (CMakeLists.txt):
 //   glance_glsl_constants library  > shaders/constants.glsl     (the take-away GLSL, docs/GLSL.md)
 //   glance_glsl_constants backend  > shaders/gl/constants.glsl  (the OpenGL backend's stages)
@@ -12,7 +13,11 @@
 #include "gl/limits.h"
 
 #include <cctype>
+#include <charconv>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <string>
 #include <string_view>
 #include <tuple>
@@ -22,6 +27,24 @@ namespace {
 using namespace glance;
 
 void define(const std::string& name, long long value) { std::printf("#define %s %lld\n", name.c_str(), value); }
+
+// A GLSL float literal that reads back as v: an integral value in full ("4294967296.0"), any
+// other as the shortest text that round-trips. Exits if the text does not read back as v.
+void define_float(const std::string& name, float value) {
+    char text[64];
+    if (std::isfinite(value) && std::floor(value) == value && std::fabs(value) < 0x1p53f) {
+        std::snprintf(text, sizeof text, "%.1f", double(value));
+    } else {
+        const auto r = std::to_chars(text, text + sizeof text - 3, value);
+        *r.ptr = '\0';
+        if (std::string_view(text).find_first_of(".e") == std::string_view::npos) std::strcat(text, ".0");
+    }
+    if (!std::isfinite(value) || std::strtof(text, nullptr) != value) {
+        std::fprintf(stderr, "glance_glsl_constants: %s = %s does not read back as the C++'s float\n", name.c_str(), text);
+        std::exit(1);
+    }
+    std::printf("#define %s %s\n", name.c_str(), text);
+}
 
 // "cook-torrance" -> "COOK_TORRANCE": the registry's own names (fresnel_models()).
 std::string macro(std::string_view name) {
@@ -65,8 +88,23 @@ template <class E> void define_all(const char* prefix) {
 void library() {
     std::printf("// The ids of glance::FresnelModel (fresnel_model.h's registry): int(glance::FresnelModel::X).\n");
     for (const ModelInfo& m : fresnel_models()) define("FRESNEL_MODEL_" + macro(m.name), int(m.id));
+    std::printf("// The models whose reflectance_sp() splits F into s and p (the registry's ModelInfo::polarized):\n"
+                "// bit FRESNEL_MODEL_X set for each.\n");
+    std::string mask;
+    for (const ModelInfo& m : fresnel_models()) {
+        if (int(m.id) < 0 || int(m.id) > 30) {
+            std::fprintf(stderr, "glance_glsl_constants: model %d does not fit a bit of a GLSL int\n", int(m.id));
+            std::exit(1);
+        }
+        if (m.polarized) mask += (mask.empty() ? "" : " | ") + std::string("(1 << FRESNEL_MODEL_") + macro(m.name) + ")";
+    }
+    std::printf("#define FRESNEL_MODEL_POLARIZED_MASK (%s)\n", mask.empty() ? "0" : mask.c_str());
     std::printf("// The ids of glance::ToneMap (image.h): int(glance::ToneMap::X).\n");
     define_all<ToneMap>("TONE_MAP_");
+    std::printf("// tone_map()'s largest input (image.h's kToneMapInputMax).\n");
+    define_float("TONE_MAP_INPUT_MAX", kToneMapInputMax);
+    std::printf("// The share of unpolarized light an ideal linear polarizer passes (shading.h's kUnpolarizedPass).\n");
+    define_float("UNPOLARIZED_PASS", kUnpolarizedPass);
     std::printf("// The ambient's spherical-harmonic coefficients: glance::ShadingInputs::ambient_sh's size.\n");
     define("SH_COEFFICIENTS", std::tuple_size_v<decltype(ShadingInputs::ambient_sh)>);
 }

@@ -15,10 +15,10 @@ float linear_to_srgb(float v) {
     return v <= 0.0031308f ? 12.92f * v : 1.055f * std::pow(v, 1.0f / 2.4f) - 0.055f;
 }
 
-// Every operator reaches 1.0f long before 2^32 (none at 1, ACES at about 12, Reinhard at about
-// 2^25), so clamping the input there changes no result, keeps ACES's x² far inside float's range
-// and gives +inf its limit, 1, instead of inf/inf = NaN. The result is in [0, 1] for every input.
-constexpr float kToneMapInputMax = 0x1p32f;
+// Every operator reaches 1.0f long before kToneMapInputMax = 2^32 (glance/image.h; none at 1,
+// ACES at about 12, Reinhard at about 2^25), so clamping the input there changes no result, keeps
+// ACES's x² far inside float's range and gives +inf its limit, 1, instead of inf/inf = NaN. The
+// result is in [0, 1] for every input.
 
 float tone_map(float v, ToneMap op) {
     if (!(v > 0.0f)) return 0.0f; // negatives and NaN
