@@ -1,7 +1,8 @@
 // shaders/envmap.glsl and shaders/shading.glsl against the C++ they mirror: Environment::radiance
-// (src/env/envmap.cpp), the SH ambient of glance/sh.h and shade() of glance/shading.h, evaluated
-// by the GL implementation per texel of float input textures and read back. And the example
-// program of shaders/ compiles, links and has the uniforms docs/GLSL.md names.
+// (src/env/envmap.cpp), the SH ambient of glance/sh.h, and shade(), shade_layers() and
+// shade_layers_polarized() of glance/shading.h, evaluated by the GL implementation per texel of
+// float input textures and read back. And the example program of shaders/ compiles, links and
+// has the uniforms docs/GLSL.md names.
 #include "gl_harness.h"
 
 #include <glance/env.h>
@@ -81,7 +82,7 @@ std::string vec(glm::vec3 v) {
 }
 
 // Renders `main` (after the version file, fresnel.glsl, envmap.glsl and shading.glsl) once per
-// texel of the inputs (up to three RGBA32F textures u_in0..2, one row) and gives the outputs.
+// texel of the inputs (RGBA32F textures u_in0, u_in1, ..., one row) and gives the outputs.
 class Evaluator {
   public:
     Evaluator(const std::string& main, int count) : count_(count), target_(count, 1) {
@@ -252,6 +253,101 @@ TEST_F(GlslShading, ShadeMatchesShadingH) {
         std::printf("shade, %s: worst relative difference %.3g (tolerance %.3g) at %s\n", name.c_str(), worst.error,
                     shade_tolerance(inputs.shininess), worst.where.c_str());
         EXPECT_LE(worst.error, shade_tolerance(inputs.shininess)) << name << ": " << worst.where;
+    }
+}
+
+// shade_layers() and shade_layers_polarized() of shading.glsl against shading.h's: each layer
+// (Blinn-Phong, mirror) on its own, one draw per layer (u_layer), with ShadingInputs uploaded as
+// the backend does. Random normals, views, Env(r) values, visibilities and polarizer axes (from
+// polarizer_axis of a random camera and angle, as a pass gives them); looks with an s/p split
+// (exact on glass, inside glass past the critical angle, a conductor) and without ({F, F}:
+// schlick, f82-tint), so the filter's cos^2 alpha / sin^2 alpha split and its 1/2 both show.
+TEST_F(GlslShading, LayersMatchShadingH) {
+    const glance::Environment env(test_map(), 37.5f, "test");
+    std::vector<std::pair<std::string, glance::Look>> looks(5);
+    looks[0].first = "exact, glass";
+    looks[0].second.fresnel = glance::parse_fresnel_model("exact");
+    looks[1].first = "exact, inside glass";
+    looks[1].second.material.ior = 1.0f / 1.5f;
+    looks[1].second.fresnel = glance::parse_fresnel_model("exact");
+    looks[2].first = "gold, conductor";
+    looks[2].second.material.conductor =
+        glance::ConductorIndex{glance::find_material("gold").eta, glance::find_material("gold").k};
+    looks[2].second.fresnel = glance::parse_fresnel_model("conductor");
+    looks[3].first = "default look (schlick, glass)";
+    looks[4].first = "copper, f82-tint";
+    looks[4].second.material.conductor =
+        glance::ConductorIndex{glance::find_material("copper").eta, glance::find_material("copper").k};
+    looks[4].second.fresnel = glance::parse_fresnel_model("f82-tint");
+
+    constexpr int kSamples = 4096;
+    std::mt19937 rng(13);
+    std::normal_distribution<float> gauss;
+    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+    const auto direction = [&] { return glm::normalize(glm::vec3(gauss(rng), gauss(rng), gauss(rng))); };
+    std::vector<glm::vec4> nv(kSamples), vv(kSamples), ev(kSamples), av(kSamples);
+    for (int i = 0; i < kSamples; ++i) {
+        glm::vec3 n = direction(), v = direction();
+        if (glm::dot(n, v) < 0.0f) n = -n;
+        if (i % 64 == 0) n = v; // normal incidence: n x v = 0, alpha does not matter
+        const glm::vec3 right = glm::normalize(glm::cross(direction(), v)), up = glm::cross(v, right);
+        const float theta = 6.2831853f * unit(rng);
+        const glm::vec3 axis = glance::polarizer_axis(right, up, v, std::cos(theta), std::sin(theta));
+        nv[std::size_t(i)] = glm::vec4(n, i % 3 == 0 ? 1.0f : i % 3 == 1 ? 0.0f : unit(rng));
+        vv[std::size_t(i)] = glm::vec4(v, 0.0f);
+        ev[std::size_t(i)] = glm::vec4(10.0f * unit(rng), unit(rng), 0.1f * unit(rng), 0.0f);
+        av[std::size_t(i)] = glm::vec4(axis, 0.0f);
+    }
+    const std::string main =
+        "uniform sampler2D u_in0, u_in1, u_in2, u_in3; // (n, visibility), v, Env(r), the polarizer's axis\n"
+        "uniform ShadingInputs u_shading;\n"
+        "uniform int u_polarized, u_layer; // 1: shade_layers_polarized; 0: the Blinn-Phong layer, 1: the mirror\n"
+        "layout(location = 0) out vec4 result;\n"
+        "void main() {\n"
+        "    ivec2 at = ivec2(gl_FragCoord.xy);\n"
+        "    vec4 n = texelFetch(u_in0, at, 0);\n"
+        "    vec3 v = texelFetch(u_in1, at, 0).xyz, env_at_r = texelFetch(u_in2, at, 0).xyz;\n"
+        "    vec3 axis = texelFetch(u_in3, at, 0).xyz;\n"
+        "    ShadedLayers l;\n"
+        "    if (u_polarized == 1) l = shade_layers_polarized(u_shading, n.xyz, v, env_at_r, n.w, axis);\n"
+        "    else l = shade_layers(u_shading, n.xyz, v, env_at_r, n.w);\n"
+        "    result = vec4(u_layer == 0 ? l.blinn_phong : l.mirror, 0.0);\n"
+        "}\n";
+    Evaluator gpu(main, kSamples);
+    gpu.input(0, nv);
+    gpu.input(1, vv);
+    gpu.input(2, ev);
+    gpu.input(3, av);
+    for (const auto& [name, look] : looks) {
+        const glance::ShadingInputs inputs = glance::resolve_shading(look, env);
+        gltest::set_uniform(gpu.program(), "u_shading", inputs);
+        for (const bool polarized : {false, true})
+            for (const int layer : {0, 1}) {
+                glUniform1i(gltest::location(gpu.program(), "u_polarized"), polarized ? 1 : 0);
+                glUniform1i(gltest::location(gpu.program(), "u_layer"), layer);
+                const std::vector<glm::vec4> out = gpu.run();
+                MaxError worst;
+                double largest = 0.0; // the layer's largest value: a layer that is 0 everywhere tests nothing
+                for (std::size_t i = 0; i < out.size(); ++i) {
+                    const glm::vec3 n(nv[i]), v(vv[i]), e(ev[i]), axis(av[i]);
+                    const glance::ShadedLayers l = polarized
+                                                       ? glance::shade_layers_polarized(inputs, n, v, e, nv[i].w, axis)
+                                                       : glance::shade_layers(inputs, n, v, e, nv[i].w);
+                    const glm::vec3 cpu = layer == 0 ? l.blinn_phong : l.mirror;
+                    for (int c = 0; c < 3; ++c) {
+                        largest = std::max(largest, double(cpu[c]));
+                        worst.add(out[i][c], cpu[c],
+                                  "n " + vec(n) + ", v " + vec(v) + ", axis " + vec(axis) + ", GLSL " + vec(out[i]) +
+                                      ", C++ " + vec(cpu));
+                    }
+                }
+                const std::string what = std::string(polarized ? "shade_layers_polarized" : "shade_layers") + ", " +
+                                         (layer == 0 ? "blinn_phong" : "mirror") + ", " + name;
+                std::printf("%s: worst relative difference %.3g (tolerance %.3g) at %s\n", what.c_str(), worst.error,
+                            shade_tolerance(inputs.shininess), worst.where.c_str());
+                EXPECT_GT(largest, 0.0) << what;
+                EXPECT_LE(worst.error, shade_tolerance(inputs.shininess)) << what << ": " << worst.where;
+            }
     }
 }
 
