@@ -30,7 +30,7 @@ glance_test(test_io io/test_file_access.cpp)
 glance_test(test_fresnel fresnel/test_fresnel.cpp fresnel/test_fresnel_range.cpp fresnel/test_fresnel_model.cpp fresnel/test_fresnel_registry.cpp
   fresnel/test_simd.cpp)
 glance_test(test_image LINK glance_internal image/test_image.cpp image/test_exr_metadata.cpp image/test_finite_image.cpp image/test_writer.cpp image/test_allocation.cpp
-  image/test_png_writer.cpp)
+  image/test_png_writer.cpp image/test_tone_map_table.cpp)
 pkg_check_modules(ZLIB REQUIRED IMPORTED_TARGET zlib)
 target_link_libraries(test_image PRIVATE PkgConfig::ZLIB) # an independent CRC-32 for the PNG writer's chunks
 glance_test(test_env env/test_env.cpp env/test_env_finite.cpp)

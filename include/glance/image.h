@@ -67,7 +67,18 @@ enum class ToneMap { None, Reinhard, Aces };
 /// tone_map()'s inputs above 2^32 are taken as 2^32 (no operator's result changes; ACES's x² stays finite).
 inline constexpr float kToneMapInputMax = 0x1p32f;
 
-/// Parses "none", "reinhard", "aces"; throws glance::Error otherwise.
+/// A tone map as users name it (--tonemap, the Python module, the GLSL's TONE_MAP_X) and what it does.
+struct ToneMapInfo {
+    ToneMap id;
+    std::string_view name;    ///< "none", "reinhard", "aces"
+    std::string_view summary; ///< one line for help texts
+};
+/// Every tone map, in the enum's order: the one list of their names.
+GLANCE_API std::span<const ToneMapInfo> tone_maps();
+/// The names joined by separator: "none|reinhard|aces" for separator "|".
+GLANCE_API std::string tone_map_names(std::string_view separator);
+
+/// Parses a name of tone_maps(); throws glance::Error (field "tone map") listing them otherwise.
 GLANCE_API ToneMap parse_tone_map(std::string_view name);
 
 /// Exposure, stops: 2^exposure stays a normal, finite, non-zero float, so exposure × radiance is

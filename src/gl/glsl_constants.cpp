@@ -46,20 +46,11 @@ void define_float(const std::string& name, float value) {
     std::printf("#define %s %s\n", name.c_str(), text);
 }
 
-// "cook-torrance" -> "COOK_TORRANCE": the registry's own names (fresnel_models()).
+// "cook-torrance" -> "COOK_TORRANCE": the tables' own names (fresnel_models(), tone_maps()).
 std::string macro(std::string_view name) {
     std::string m;
     for (const char c : name) m += c == '-' ? '_' : char(std::toupper(static_cast<unsigned char>(c)));
     return m;
-}
-
-const char* name(ToneMap t) {
-    switch (t) {
-    case ToneMap::None: return "NONE";
-    case ToneMap::Reinhard: return "REINHARD";
-    case ToneMap::Aces: return "ACES";
-    }
-    return nullptr;
 }
 
 const char* name(Aov a) {
@@ -100,7 +91,7 @@ void library() {
     }
     std::printf("#define FRESNEL_MODEL_POLARIZED_MASK (%s)\n", mask.empty() ? "0" : mask.c_str());
     std::printf("// The ids of glance::ToneMap (image.h): int(glance::ToneMap::X).\n");
-    define_all<ToneMap>("TONE_MAP_");
+    for (const ToneMapInfo& t : tone_maps()) define("TONE_MAP_" + macro(t.name), int(t.id));
     std::printf("// tone_map()'s largest input (image.h's kToneMapInputMax).\n");
     define_float("TONE_MAP_INPUT_MAX", kToneMapInputMax);
     std::printf("// The share of unpolarized light an ideal linear polarizer passes (shading.h's kUnpolarizedPass).\n");

@@ -2,6 +2,7 @@
 #include "glance/image.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace glance {
@@ -37,11 +38,33 @@ float tone_map(float v, ToneMap op) {
     return 0.0f;
 }
 
+namespace {
+// The tone maps by name (tone_map() above is each one's formula), in the enum's order.
+constexpr std::array<ToneMapInfo, 3> kToneMaps = {{
+    {ToneMap::None, "none", "clamped to [0, 1]"},
+    {ToneMap::Reinhard, "reinhard", "x / (1 + x) per channel (Reinhard et al. 2002, Eq. 3)"},
+    {ToneMap::Aces, "aces", "Narkowicz's 2015 fit of the ACES filmic curve, per channel"},
+}};
+constexpr bool in_enum_order() {
+    for (std::size_t i = 0; i < kToneMaps.size(); ++i)
+        if (kToneMaps[i].id != ToneMap(i)) return false;
+    return true;
+}
+static_assert(in_enum_order(), "kToneMaps: one row per ToneMap, in the enum's order");
+} // namespace
+
+std::span<const ToneMapInfo> tone_maps() { return kToneMaps; }
+
+std::string tone_map_names(std::string_view separator) {
+    std::string out;
+    for (const ToneMapInfo& t : kToneMaps) out += (out.empty() ? "" : std::string(separator)) + std::string(t.name);
+    return out;
+}
+
 ToneMap parse_tone_map(std::string_view name) {
-    if (name == "none") return ToneMap::None;
-    if (name == "reinhard") return ToneMap::Reinhard;
-    if (name == "aces") return ToneMap::Aces;
-    throw Error("tone map", "unknown tone map '" + std::string(name.substr(0, 64)) + "' (valid: none, reinhard, aces)");
+    for (const ToneMapInfo& t : kToneMaps)
+        if (t.name == name) return t.id;
+    throw Error("tone map", "unknown tone map '" + std::string(name.substr(0, 64)) + "' (valid: " + tone_map_names(", ") + ")");
 }
 
 } // namespace glance

@@ -5,6 +5,7 @@
 #include "glance/error.h"
 #include "glance/fresnel.h"
 #include "glance/fresnel_model.h"
+#include "glance/image.h"
 
 #include <fmt/core.h>
 
@@ -32,6 +33,12 @@ bool flag(const OptionValue& v) { return std::get<bool>(v); }
 std::string range_text(double lo, double hi) { return fmt::format("[{:g}, {:g}]", lo, hi); }
 // F0's range as help texts write it: rounded down, so that the value written is inside.
 std::string f0_range() { return fmt::format("[0, {:.3f}]", fresnel::kMaxF0 - 0.0005); }
+
+std::vector<std::string_view> tone_map_words() {
+    std::vector<std::string_view> words;
+    for (const ToneMapInfo& t : tone_maps()) words.push_back(t.name);
+    return words;
+}
 
 std::string layer_names() {
     std::string out;
@@ -148,8 +155,9 @@ std::vector<OptionInfo> make_table() {
     add({.key = "exposure", .type = T::Number, .form = "STOPS", .unit = "stops", .min = kMinExposure, .max = kMaxExposure,
          .default_text = "0", .help = "Exposure in stops, in [-64, 64] (all formats)", .fronts = f::program | f::batch,
          .fields = {"exposure"}, .set = [](RenderJob& j, const OptionValue& v) { j.write.exposure = real(v); }});
-    add({.key = "tonemap", .form = "none|reinhard|aces", .default_text = "aces", .help = "PNG tone map: none | reinhard | aces",
-         .fronts = f::program | f::batch, .fields = {"tone map"}, .choices = {"none", "reinhard", "aces"},
+    static const std::string tone_map_form = tone_map_names("|");
+    add({.key = "tonemap", .form = tone_map_form, .default_text = "aces", .help = "PNG tone map: " + tone_map_names(" | "),
+         .fronts = f::program | f::batch, .fields = {"tone map"}, .choices = tone_map_words(),
          .set = [](RenderJob& j, const OptionValue& v) { j.write.tone_map = parse_tone_map(text(v)); }});
     add({.key = "threads", .type = T::Int, .form = "N", .min = 0, .max = kMaxThreads, .default_text = "0",
          .help = "Worker threads (0 = all cores)", .fronts = kEvery & ~f::view, .fields = {"threads"},
