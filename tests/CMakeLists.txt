@@ -29,6 +29,7 @@ endfunction()
 glance_test(test_io io/test_file_access.cpp)
 glance_test(test_fresnel fresnel/test_fresnel.cpp fresnel/test_fresnel_range.cpp fresnel/test_fresnel_model.cpp fresnel/test_fresnel_registry.cpp
   fresnel/test_simd.cpp)
+glance_test(test_background_kinds options/test_background_kinds.cpp) # glance/render.h's kBackgroundKinds, parse_background
 glance_test(test_image LINK glance_internal image/test_image.cpp image/test_exr_metadata.cpp image/test_finite_image.cpp image/test_writer.cpp image/test_allocation.cpp
   image/test_png_writer.cpp image/test_tone_map_table.cpp)
 pkg_check_modules(ZLIB REQUIRED IMPORTED_TARGET zlib)

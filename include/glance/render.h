@@ -17,6 +17,7 @@
 
 #include <glm/vec3.hpp>
 
+#include <array>
 #include <atomic>
 #include <functional>
 #include <memory>
@@ -55,6 +56,17 @@ struct Background {
     enum class Kind { Environment, Colour, Transparent } kind = Kind::Environment;
     glm::vec3 colour{0.0f};
 };
+/// A background kind as users write it: a word ("env", "transparent"), or the colour's form "r,g,b".
+struct BackgroundKindInfo {
+    Background::Kind kind;
+    std::string_view name;
+};
+/// Every kind, in the enum's order: what parse_background (glance/options.h) reads.
+inline constexpr std::array<BackgroundKindInfo, 3> kBackgroundKinds = {{
+    {Background::Kind::Environment, "env"},
+    {Background::Kind::Colour, "r,g,b"},
+    {Background::Kind::Transparent, "transparent"},
+}};
 
 /// What each pixel holds: the shaded colour, or an arbitrary output variable for inspection.
 enum class Aov {

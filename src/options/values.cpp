@@ -81,17 +81,20 @@ std::vector<std::string> split_list(std::string_view text) {
 }
 
 Background parse_background(std::string_view text, std::string_view field) {
-    Background b;
-    if (text == "env") return b;
-    if (text == "transparent") {
-        b.kind = Background::Kind::Transparent;
-        return b;
+    // The kinds' words (kBackgroundKinds), else a colour r,g,b.
+    std::string words;
+    std::string_view colour;
+    for (const BackgroundKindInfo& k : kBackgroundKinds) {
+        if (k.kind == Background::Kind::Colour) {
+            colour = k.name;
+            continue;
+        }
+        if (text == k.name) return {k.kind, glm::vec3(0.0f)};
+        words += (words.empty() ? "" : ", ") + std::string(k.name);
     }
     if (text.find(',') == std::string_view::npos)
-        throw Error(std::string(field), quoted(text) + " must be env, transparent or r,g,b");
-    b.kind = Background::Kind::Colour;
-    b.colour = parse_vec3(text, field);
-    return b;
+        throw Error(std::string(field), quoted(text) + " must be " + words + " or " + std::string(colour));
+    return {Background::Kind::Colour, parse_vec3(text, field)};
 }
 
 EnvRange parse_env_range(std::string_view text, std::string_view field) {
