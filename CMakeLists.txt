@@ -215,7 +215,8 @@ add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/gl/embedded_shaders.cpp
 # Compiled once, as libglance's objects are: libglance_gl.so, and glance_gl_internal, a static
 # copy for the tests that reach its internals (src/gl/context.h).
 add_library(glance_gl_objects OBJECT src/gl/context.cpp src/gl/objects.cpp src/gl/allocation.cpp src/gl/camera.cpp
-  src/gl/scene.cpp src/gl/targets.cpp src/gl/programs.cpp src/gl/passes.cpp src/gl/renderer.cpp src/gl/render_gl.cpp
+  src/gl/scene.cpp src/gl/targets.cpp src/gl/programs.cpp src/gl/uniform_blocks.cpp src/gl/passes.cpp
+  src/gl/renderer.cpp src/gl/render_gl.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/gl/embedded_shaders.cpp)
 set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/gl/embedded_shaders.cpp PROPERTIES
   COMPILE_OPTIONS -Wno-overlength-strings) # the shader files, one literal each

@@ -11,13 +11,27 @@ uniform FresnelParams u_schlick;   ///< Aov::SchlickError: the material's Schlic
 uniform FresnelParams u_exact;     ///< ... and exact reflectance
 uniform sampler2D u_env;           ///< the lat-long map, Environment::image() (envmap.glsl)
 
-// The camera of render.cpp's camera_frame: origin, the frame u, v, w (made in double, then
-// float), tan(fov/2), width/height, the film size, and this pass's sample offset in the pixel.
-uniform vec3 u_camera_position, u_camera_u, u_camera_v, u_camera_w;
-uniform float u_tan_half, u_aspect;
-uniform vec2 u_film;
-uniform vec2 u_jitter;
-uniform mat4 u_view_projection;    ///< world -> clip, jittered by u_jitter (depth unaffected)
+// What every surface stage reads for one sample pass, uploaded once per pass: one std140 block,
+// member for member src/gl/uniform_blocks.h's FrameBlock (whose static_asserts fix the offsets),
+// tied to its binding point after linking. The plan's pinhole camera (glance/plan.h's
+// PinholeCamera: origin, the frame u, v, w, tan(fov/2), width/height), the film size, this pass's
+// sample offset in the pixel and the projection jittered by it; the shadow map's light box; the
+// polarizer's angle (cos, sin) for GLANCE_POLARIZER.
+layout(std140) uniform GlanceFrame {
+    mat4 u_view_projection;         ///< world -> clip, jittered by u_jitter (depth unaffected)
+    mat4 u_light_matrix;            ///< world -> the light's NDC (orthographic)
+    vec3 u_camera_position;
+    float u_tan_half;
+    vec3 u_camera_u;
+    float u_aspect;
+    vec3 u_camera_v;
+    float u_shadow_texel;           ///< one shadow-map texel's width in world units
+    vec3 u_camera_w;
+    float u_shadow_depth_scale;     ///< light NDC depth [0, 1] per world unit along the light
+    vec2 u_film;
+    vec2 u_jitter;
+    vec2 u_polarizer;
+};
 
 // Choices the backend fixes at compile time, one program per combination (docs/GL.md), so
 // that a driver running both sides of a branch under a mask (llvmpipe) pays only for what is
@@ -33,13 +47,9 @@ uniform mat4 u_view_projection;    ///< world -> clip, jittered by u_jitter (dep
 #ifndef GLANCE_POLARIZER
 #define GLANCE_POLARIZER 0
 #endif
-uniform vec2 u_polarizer;
 
-// The shadow map: an orthographic depth map toward the light (docs/GL.md).
+// The shadow map: an orthographic depth map toward the light (docs/GL.md), its box in GlanceFrame.
 uniform sampler2D u_shadow_map;    ///< depth in [0, 1], texelFetch only
-uniform mat4 u_light_matrix;       ///< world -> the light's NDC (orthographic)
-uniform float u_shadow_texel;      ///< one texel's width in world units
-uniform float u_shadow_depth_scale; ///< light NDC depth [0, 1] per world unit along the light
 
 // Up to SPHERES_PER_DRAW spheres per draw: centre and radius.
 uniform vec4 u_spheres[SPHERES_PER_DRAW];

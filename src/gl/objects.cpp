@@ -3,6 +3,7 @@
 
 #include "glance/error.h"
 #include "gl/shaders.h"
+#include "gl/uniform_blocks.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -69,6 +70,7 @@ Program::Program(const std::vector<std::string_view>& vertex, const std::vector<
         glDeleteProgram(id_);
         throw Error("OpenGL: linking the program of " + std::string(fragment.back()) + " failed");
     }
+    bind_frame_block(id_);
 }
 
 namespace {

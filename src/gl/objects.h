@@ -28,7 +28,9 @@ int upload(GLuint program, const std::string& name, const FresnelParams& p);
 int upload(GLuint program, const std::string& name, const ShadingInputs& in);
 
 /// A linked program of built-in shaders: each stage is version_330.glsl, then defines (lines of
-/// "#define NAME VALUE", the compile-time choices of docs/GL.md), then the named files.
+/// "#define NAME VALUE", the compile-time choices of docs/GL.md), then the named files. Its
+/// uniform block GlanceFrame, where it has one, reads the buffer bound to kFrameBinding
+/// (uniform_blocks.h).
 class Program {
   public:
     Program(const std::vector<std::string_view>& vertex, const std::vector<std::string_view>& fragment,
@@ -37,6 +39,7 @@ class Program {
     Program(const Program&) = delete;
     Program& operator=(const Program&) = delete;
     void use() const { glUseProgram(id_); }
+    GLuint id() const { return id_; }
     // Uniforms the compiler removed have location -1, which glUniform* ignores.
     GLint at(const std::string& name) const { return glGetUniformLocation(id_, name.c_str()); }
     void set(const std::string& name, int v) const { glUniform1i(at(name), v); }

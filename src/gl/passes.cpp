@@ -10,26 +10,31 @@
 
 namespace glance::gl_detail {
 
+FrameBlock frame_block(const PassUniforms& u) {
+    FrameBlock b{};
+    b.view_projection = u.view_projection;
+    b.light_matrix = u.light.matrix;
+    b.camera_position = u.camera.origin;
+    b.tan_half = u.camera.tan_half;
+    b.camera_u = u.camera.u;
+    b.aspect = u.camera.aspect;
+    b.camera_v = u.camera.v;
+    b.shadow_texel = u.light.texel;
+    b.camera_w = u.camera.w;
+    b.shadow_depth_scale = u.light.depth_scale;
+    b.film = u.film;
+    b.jitter = u.jitter;
+    b.polarizer = u.polarizer;
+    return b;
+}
+
 void set_pass_uniforms(const Program& p, const PassUniforms& u) {
     p.use();
     p.set("u_shading", u.shading);
     p.set("u_schlick", u.schlick);
     p.set("u_exact", u.exact);
     p.set("u_env", 0);
-    p.set("u_camera_position", u.camera.origin);
-    p.set("u_camera_u", u.camera.u);
-    p.set("u_camera_v", u.camera.v);
-    p.set("u_camera_w", u.camera.w);
-    p.set("u_tan_half", u.camera.tan_half);
-    p.set("u_aspect", u.camera.aspect);
-    p.set("u_film", u.film);
-    p.set("u_jitter", u.jitter);
-    p.set("u_view_projection", u.view_projection);
     p.set("u_shadow_map", 1);
-    p.set("u_light_matrix", u.light.matrix);
-    p.set("u_shadow_texel", u.light.texel);
-    p.set("u_shadow_depth_scale", u.light.depth_scale);
-    p.set("u_polarizer", u.polarizer);
 }
 
 void draw_spheres(const Program& p, const std::vector<Sphere>& spheres, GLuint empty_vao) {
@@ -59,7 +64,6 @@ void draw_shadow_map(const ShadowTarget& target, const ShadowPrograms& programs,
     for (const auto& m : scene.meshes) m->draw();
     programs.sphere.use();
     programs.sphere.set("u_shading", shading);
-    programs.sphere.set("u_light_matrix", light.matrix);
     programs.sphere.set("u_light_origin", light.origin);
     programs.sphere.set("u_light_u", light.u);
     programs.sphere.set("u_light_v", light.v);

@@ -11,6 +11,7 @@
 #include "gl/programs.h"
 #include "gl/scene.h"
 #include "gl/targets.h"
+#include "gl/uniform_blocks.h"
 
 #include <vector>
 
@@ -27,13 +28,19 @@ struct PassUniforms {
     glm::vec2 polarizer;          ///< cos, sin of the polarizer's angle (0 without one)
 };
 
-/// Makes p current and uploads u.
+/// u's members that render.glsl's uniform block GlanceFrame holds, laid out as std140 has them.
+FrameBlock frame_block(const PassUniforms& u);
+
+/// Makes p current and uploads u's members outside the block (the shading inputs, the output
+/// variable's two forms) and the texture units of u_env and u_shadow_map. The block is uploaded
+/// once per pass (FrameUniformBuffer::upload of frame_block(u)), before the first draw.
 void set_pass_uniforms(const Program& p, const PassUniforms& u);
 
 /// The spheres in batches of kSpheresPerDraw, the program current.
 void draw_spheres(const Program& p, const std::vector<Sphere>& spheres, GLuint empty_vao);
 
-/// The shadow map of the scene toward the light, into target.
+/// The shadow map of the scene toward the light, into target (the frame block uploaded, with
+/// light's box).
 void draw_shadow_map(const ShadowTarget& target, const ShadowPrograms& programs, const SceneObjects& scene,
                      const LightBox& light, const ShadingInputs& shading, GLuint empty_vao);
 

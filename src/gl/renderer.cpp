@@ -18,6 +18,7 @@
 #include "gl/programs.h"
 #include "gl/scene.h"
 #include "gl/targets.h"
+#include "gl/uniform_blocks.h"
 
 #include <epoxy/gl.h>
 #include <glm/glm.hpp>
@@ -35,6 +36,7 @@ using namespace gl_detail;
 
 struct GlRenderer::Impl {
     Programs programs;
+    FrameUniformBuffer frame; ///< render.glsl's GlanceFrame, uploaded once per pass
     VertexArray empty_vao;
 
     // Each change below is made aside and swapped in only when every part of it succeeded
@@ -136,6 +138,18 @@ void GlRenderer::render_pass(const ValidSettings& valid, int k) {
     }
     r.transparent = transparent;
     clear_errors();
+    // What every surface stage reads for this pass, the shadow map's sphere stage included.
+    const glm::vec2 jitter = shared_pattern(film.spp)[std::size_t(k)];
+    const PassUniforms u{shading,
+                         plan.aov.schlick,
+                         plan.aov.exact,
+                         plan.camera,
+                         glm::vec2(float(film.width), float(film.height)),
+                         jitter,
+                         view_projection(plan.camera, r.scene.bounds, jitter),
+                         light,
+                         glm::vec2(plan.polarizer.cos_t, plan.polarizer.sin_t)};
+    r.frame.upload(frame_block(u));
     if (draw_shadow_map) {
         gl_detail::draw_shadow_map(*r.shadow, *r.programs.shadow, r.scene, light, shading, r.empty_vao.id);
         r.shadow_valid = true;
@@ -152,17 +166,6 @@ void GlRenderer::render_pass(const ValidSettings& valid, int k) {
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_2D, r.env_texture->id);
     glViewport(0, 0, film.width, film.height);
-
-    const glm::vec2 jitter = shared_pattern(film.spp)[std::size_t(k)];
-    const PassUniforms u{shading,
-                         plan.aov.schlick,
-                         plan.aov.exact,
-                         plan.camera,
-                         glm::vec2(float(film.width), float(film.height)),
-                         jitter,
-                         view_projection(plan.camera, r.scene.bounds, jitter),
-                         light,
-                         glm::vec2(plan.polarizer.cos_t, plan.polarizer.sin_t)};
     draw_gbuffer(t, r.programs, r.scene, u, r.empty_vao.id);
     draw_shading(t, shade_programs, background_program, r.scene, surfaces, u, film, transparent, k, r.empty_vao.id);
     if (const GLenum e = glGetError(); e != GL_NO_ERROR) {

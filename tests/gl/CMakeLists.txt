@@ -16,7 +16,7 @@ add_test(NAME gl.shaders_pass_glslang_validator
 #    skips, or fails where the environment variable CI is set.
 pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
 glance_test(test_gl LINK glance_gl_internal gl_harness.cpp test_glsl_fresnel.cpp test_glsl_shading.cpp
-  test_glsl_tonemap.cpp)
+  test_glsl_tonemap.cpp test_glsl_frame_block.cpp)
 target_compile_definitions(test_gl PRIVATE GLANCE_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders"
   GLANCE_GENERATED_SHADER_DIR="${GLANCE_GLSL_GENERATED}")
 
