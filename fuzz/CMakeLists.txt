@@ -10,7 +10,6 @@ foreach(h fuzz_image fuzz_obj fuzz_gltf fuzz_cli_values fuzz_encode fuzz_render_
   target_compile_options(${h} PRIVATE -fsanitize=fuzzer)
   target_link_options(${h} PRIVATE -fsanitize=fuzzer)
 endforeach()
-# The option values and the render path go through the CLI's own parsers, parse_render_args and
-# place_camera (the glance_cli library: src/cli/).
+# The command line's value parsers, some of them the CLI's own (split_model_list: src/cli/); the
+# render path goes through the library's options table (glance/options.h) and needs no CLI.
 target_link_libraries(fuzz_cli_values PRIVATE glance_cli)
-target_link_libraries(fuzz_render_options PRIVATE glance_cli)

@@ -14,20 +14,20 @@
 //      ±inf and huge values reach glance::Environment as a map file's texels would
 //   19 the AOV: "fresnel", "diff" (Schlick error), anything else shaded.
 //   20 --polarizer   21 --aov (the layers, rendered by render_layers beside the beauty)
-// The values go through the CLI's own glance::cli::parse_render_args (every parser and the
-// settings' validate()), then the size is clamped to 16 × 16 and spp to 4 so a run is fast,
-// glance::cli::place_camera frames the scene, and the image is rendered (one thread) and encoded
-// as PNG with the parsed exposure and tone map.
+// The values go through the options table (glance/options.h: parse_option_text, set_option and
+// complete_job, then the settings' validate()), then the size is clamped to 16 × 16 and spp to 4
+// so a run is fast, glance::place_camera frames the scene, and the image is rendered (one thread)
+// and encoded as PNG with the parsed exposure and tone map.
 //
 // Traps (crashes the fuzzer reports), besides the sanitizers: any abort (an Embree assertion),
 // an exception other than glance::Error, a rendered value that is NaN or infinite, an alpha
 // outside [0, 1], an image of another size or channel count, or PNG bytes that do not decode to
 // the image's size.
-#include "cli/commands.h"
 
 #include <glance/env.h>
 #include <glance/error.h>
 #include <glance/image.h>
+#include <glance/options.h>
 #include <glance/render.h>
 #include <glance/scene.h>
 
@@ -113,7 +113,7 @@ glance::Scene make_scene(const std::string& spec) {
         std::size_t start = 0;
         for (int i = 0; i < 3; ++i) {
             const std::size_t end = std::min(spec.find(';', start), spec.size());
-            mesh.positions.push_back(glance::cli::parse_vec3(spec.substr(start, end - start), "--triangle"));
+            mesh.positions.push_back(glance::parse_vec3(spec.substr(start, end - start), "triangle"));
             start = std::min(end + 1, spec.size());
         }
     }
@@ -133,41 +133,33 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         if (i < line.size() && !line[i].empty()) return line[i];
         return std::nullopt;
     };
-    glance::cli::RenderArgs a;
-    a.model = "sphere";
-    a.env = "default";
-    a.threads = "1";
-    a.quiet = true;
-    if (auto v = get(0)) a.size = *v;
-    if (auto v = get(1)) a.spp = *v;
-    if (auto v = get(2)) a.fov = *v;
-    a.camera_pos = get(3);
-    a.look_at = get(4);
-    if (auto v = get(5)) a.up = *v;
-    if (auto v = get(6)) a.blend = *v;
-    if (auto v = get(7)) {
-        const std::string_view s = *v;
-        if (s.starts_with("f0:")) a.f0 = std::string(s.substr(3));
-        else if (s.starts_with("material:")) a.material = std::string(s.substr(9));
-        else a.ior = std::string(s.starts_with("ior:") ? s.substr(4) : s);
-    }
-    a.diffuse = get(8);
-    a.specular = get(9);
-    a.shininess = get(10);
-    if (auto v = get(11)) a.background = *v;
-    if (auto v = get(12)) a.exposure = *v;
-    a.tonemap = get(13);
-    if (auto v = get(14)) a.env_rotate = *v;
-    if (auto v = get(15)) a.shadows = *v != "0" && *v != "off";
-    if (auto v = get(16)) a.env_range = *v;
+    // Each line is the text a user types for its option: the options table's own grammar and
+    // checks (glance/options.h) read it, as the program's flags and a job file's strings are read.
+    static constexpr const char* kKeys[] = {"size",      "spp",        "fov",     "camera_pos", "look_at", "up",
+                                            "blend",     nullptr,      "diffuse", "specular",   "shininess", "background",
+                                            "exposure",  "tonemap",    "env_rotate", nullptr,   "env_range"};
     const std::string scene_spec = get(17).value_or("sphere");
     const std::string env_spec = get(18).value_or("default");
     const std::string aov = get(19).value_or("shaded");
-    a.polarizer = get(20);
-    a.aov = get(21);
 
     try {
-        glance::cli::RenderJob job = glance::cli::parse_render_args(a);
+        glance::RenderJob job = glance::default_job(glance::front::render);
+        const auto set = [&job](const char* key, const std::string& text) {
+            const glance::OptionInfo& row = *glance::option(key, glance::front::render);
+            glance::set_option(job, row, glance::parse_option_text(row, text));
+        };
+        for (std::size_t i = 0; i < std::size(kKeys); ++i)
+            if (const auto v = get(i); v && kKeys[i]) set(kKeys[i], *v);
+        if (auto v = get(7)) {
+            const std::string_view t = *v;
+            if (t.starts_with("f0:")) set("f0", std::string(t.substr(3)));
+            else if (t.starts_with("material:")) set("material", std::string(t.substr(9)));
+            else set("ior", std::string(t.starts_with("ior:") ? t.substr(4) : t));
+        }
+        if (auto v = get(15)) set("shadows", *v != "0" && *v != "off" ? "true" : "false");
+        if (auto v = get(20)) set("polarizer", *v);
+        if (auto v = get(21)) set("aov", *v);
+        glance::complete_job(job);
         glance::RenderSettings& rs = job.settings;
         rs.film.width = std::min(rs.film.width, 16);
         rs.film.height = std::min(rs.film.height, 16);
@@ -178,7 +170,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         const glance::Scene scene = make_scene(scene_spec);
         glance::Environment env(small_map(env_spec), job.env_rotate, "fuzz-env");
         if (job.range == glance::EnvRange::Ldr) env = env.to_ldr();
-        glance::cli::place_camera(valid, job, scene);
+        glance::place_camera(valid, job, scene);
         const glance::SceneAccel accel(scene, rs.runtime.threads);
         const glance::RenderSettings& s = valid.get();
         const glance::RenderedLayers rendered = glance::render_layers(accel, env, valid);
@@ -207,7 +199,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             }
             if (transparent && i % 4 == 3 && !(v >= 0.0f && v <= 1.0f)) fail("alpha outside [0, 1]");
         }
-        const std::vector<unsigned char> png = glance::encode_image(glance::ImageFormat::Png, img, job.output);
+        const std::vector<unsigned char> png = glance::encode_image(glance::ImageFormat::Png, img, job.write);
         const glance::Image back = glance::decode_image(png, "fuzz.png");
         if (back.width != img.width || back.height != img.height) fail("the PNG decodes to another size");
         if (std::getenv("FUZZ_VERBOSE")) std::fprintf(stderr, "rendered %dx%d\n", img.width, img.height);
