@@ -37,7 +37,7 @@ target_link_libraries(test_image PRIVATE PkgConfig::ZLIB) # an independent CRC-3
 glance_test(test_env env/test_env.cpp env/test_env_finite.cpp)
 target_link_libraries(test_env PRIVATE TBB::tbb) # one-thread arenas: the analysis is the same on any number
 glance_test(test_scene scene/test_scene.cpp scene/test_obj.cpp scene/test_gltf.cpp scene/test_obj_materials.cpp
-  scene/test_gltf_materials.cpp)
+  scene/test_gltf_materials.cpp scene/test_builtin_models.cpp)
 target_link_libraries(test_scene PRIVATE PkgConfig::ZLIB) # PNG files of known bytes (scene/texture_support.h)
 glance_test(test_texture_budget LINK glance_internal scene/test_texture_budget.cpp) # texture.h is internal
 glance_test(test_obj_pieces LINK glance_internal scene/test_obj_pieces.cpp) # obj.h is internal

@@ -13,6 +13,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -125,7 +126,17 @@ struct GLANCE_API Scene {
     std::size_t triangle_count() const;
 };
 
-/// Built-in names: "sphere", "torus", "teapot"; "-": standard input, told by its content (GLB,
+/// The built-in models, load_scene's names that are not paths ("sphere": the exact sphere,
+/// "torus", "teapot"), in the order help texts list them: the one list of their names.
+GLANCE_API std::span<const std::string_view> builtin_models();
+/// Whether name is one of builtin_models().
+GLANCE_API bool is_builtin_model(std::string_view name);
+/// The names joined by separator: "sphere|torus|teapot" for separator "|".
+GLANCE_API std::string builtin_model_names(std::string_view separator);
+/// The built-in model of that name; throws glance::Error for a name not in builtin_models().
+GLANCE_API Scene make_builtin_model(std::string_view name);
+
+/// Built-in names: builtin_models(); "-": standard input, told by its content (GLB,
 /// glTF JSON with embedded buffers only, else OBJ); otherwise a path to .obj, .gltf or .glb, read
 /// by the policy of glance/file_access.h. Throws glance::Error naming the file and the problem; a
 /// model with nothing renderable is an error.

@@ -113,7 +113,7 @@ py::str text(const std::string& s) {
 
 bool built_in(const std::string& name) {
     // load_scene's and load_environment's names that are not files (glance/scene.h, glance/env.h).
-    return name == "default" || name == "sphere" || name == "torus" || name == "teapot";
+    return name == "default" || glance::is_builtin_model(name);
 }
 
 /// A path argument as Python's open() takes it (str, bytes or os.PathLike, encoded as

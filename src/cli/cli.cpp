@@ -5,6 +5,7 @@
 #include "glance/error.h"
 #include "glance/fresnel_model.h"
 #include "glance/materials.h"
+#include "glance/scene.h"
 #include "glance/version.h"
 
 #include <CLI/CLI.hpp>
@@ -112,7 +113,7 @@ void name_value_forms(CLI::App& app) {
 
 bool looks_like_a_model(std::string_view arg) {
     const std::string ext = lower_extension(arg);
-    return arg == "sphere" || arg == "torus" || arg == "teapot" || ext == ".obj" || ext == ".gltf" || ext == ".glb";
+    return is_builtin_model(arg) || ext == ".obj" || ext == ".gltf" || ext == ".glb";
 }
 
 } // namespace

@@ -3,6 +3,7 @@
 #include "commands.h"
 
 #include "glance/error.h"
+#include "glance/scene.h"
 
 #include <fmt/core.h>
 #include <glm/glm.hpp>
@@ -42,7 +43,7 @@ std::string json_vec(glm::vec3 v) { return fmt::format("[{}, {}, {}]", json_numb
 // A model by its name (built-in or extension); anything else is read once as an image, so a
 // FIFO or standard input is not opened twice.
 bool is_model(const std::string& path) {
-    if (path == "sphere" || path == "torus" || path == "teapot") return true;
+    if (is_builtin_model(path)) return true;
     const std::string ext = lower_extension(path);
     return ext == ".obj" || ext == ".gltf" || ext == ".glb";
 }

@@ -6,6 +6,7 @@
 #include "glance/fresnel.h"
 #include "glance/fresnel_model.h"
 #include "glance/image.h"
+#include "glance/scene.h"
 
 #include <fmt/core.h>
 
@@ -56,7 +57,7 @@ std::vector<OptionInfo> make_table() {
     const auto add = [&t](OptionInfo o) { t.push_back(std::move(o)); };
 
     add({.key = "model", .form = "MODEL", .default_text = "teapot",
-         .help = "Model: .obj, .gltf, .glb, built-in sphere|torus|teapot, or - (standard input)",
+         .help = "Model: .obj, .gltf, .glb, built-in " + builtin_model_names("|") + ", or - (standard input)",
          .fronts = f::program | f::batch, .set = [](RenderJob& j, const OptionValue& v) { j.model = text(v); },
          .positional = true});
     add({.key = "env", .form = "FILE|default", .default_text = "default",

@@ -1,14 +1,17 @@
-// Built-in models, generated in code: a torus and a teapot.
+// Built-in models, generated in code: the exact sphere, a torus and a teapot, and the table of
+// their names (builtin_models(), glance/scene.h).
 //
 // The teapot follows the silhouette of Newell's Utah teapot (1975): a body of revolution with a
 // bulging lip and a knobbed lid, a spout and a handle swept as tubes. It is built from cubic
 // Bézier profiles, not from Newell's 32 patches, so it is watertight where it shows and needs no
 // data table; the spout's and handle's roots are buried inside the body.
 #include "glance/angles.h"
+#include "glance/error.h"
 #include "glance/scene.h"
 
 #include <glm/glm.hpp>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <numbers>
@@ -117,6 +120,56 @@ Mesh make_teapot() {
     LoadReport report;
     compute_smooth_normals(mesh, report);
     return mesh;
+}
+
+namespace {
+struct BuiltinModel {
+    std::string_view name;
+    Scene (*make)();
+};
+Scene sphere_scene() {
+    Scene s;
+    s.spheres.push_back(Sphere{});
+    return s;
+}
+Scene torus_scene() {
+    Scene s;
+    s.meshes.push_back(make_torus());
+    return s;
+}
+Scene teapot_scene() {
+    Scene s;
+    s.meshes.push_back(make_teapot());
+    return s;
+}
+constexpr std::array kBuiltinModels = {
+    BuiltinModel{"sphere", &sphere_scene},
+    BuiltinModel{"torus", &torus_scene},
+    BuiltinModel{"teapot", &teapot_scene},
+};
+constexpr auto kBuiltinNames = [] {
+    std::array<std::string_view, kBuiltinModels.size()> names{};
+    for (std::size_t i = 0; i < names.size(); ++i) names[i] = kBuiltinModels[i].name;
+    return names;
+}();
+} // namespace
+
+std::span<const std::string_view> builtin_models() { return kBuiltinNames; }
+
+bool is_builtin_model(std::string_view name) {
+    return std::find(kBuiltinNames.begin(), kBuiltinNames.end(), name) != kBuiltinNames.end();
+}
+
+std::string builtin_model_names(std::string_view separator) {
+    std::string out;
+    for (const std::string_view n : kBuiltinNames) out += (out.empty() ? "" : std::string(separator)) + std::string(n);
+    return out;
+}
+
+Scene make_builtin_model(std::string_view name) {
+    for (const BuiltinModel& m : kBuiltinModels)
+        if (m.name == name) return m.make();
+    throw Error("'" + std::string(name.substr(0, 64)) + "' is not a built-in model (" + builtin_model_names(", ") + ")");
 }
 
 } // namespace glance

@@ -187,12 +187,8 @@ Scene load_scene(const std::string& spec, const ReadLimits& limits, const ImageL
 namespace {
 Scene load_scene_unguarded(const std::string& spec, const ReadLimits& limits, const ImageLimits& textures) {
     Scene scene;
-    if (spec == "sphere") {
-        scene.spheres.push_back(Sphere{});
-    } else if (spec == "torus") {
-        scene.meshes.push_back(make_torus());
-    } else if (spec == "teapot") {
-        scene.meshes.push_back(make_teapot());
+    if (is_builtin_model(spec)) {
+        scene = make_builtin_model(spec);
     } else if (spec == "-") {
         scene = parse_model(read_user_file("-", limits), "standard input");
         scene.files = {"-"};
@@ -208,7 +204,7 @@ Scene load_scene_unguarded(const std::string& spec, const ReadLimits& limits, co
             if (const FileKind kind = fs.kind(*real); kind != FileKind::Regular && kind != FileKind::Fifo)
                 throw Error(spec + ": is " + std::string(describe(kind)) + ", not a file");
             throw Error(spec + ": unknown model type '" + ext +
-                        "' (valid: .obj, .gltf, .glb, or a built-in: sphere, torus, teapot)");
+                        "' (valid: .obj, .gltf, .glb, or a built-in: " + builtin_model_names(", ") + ")");
         }
     }
     if (scene.triangle_count() == 0 && scene.spheres.empty())
