@@ -1,5 +1,5 @@
 // glance/shaders/example.frag -- a minimal fragment shader that shades a mesh as glance's CPU
-// renderer does (src/render/render.cpp: shading_normals, then shade_samples with shade() of
+// renderer does (src/render/integrator.cpp: shading_normals, then shade_samples with shade() of
 // include/glance/shading.h), without shadows (light visibility 1). Concatenated after
 // version_330.glsl (or version_300es.glsl), constants.glsl, fresnel.glsl, envmap.glsl and
 // shading.glsl.

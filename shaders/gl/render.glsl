@@ -1,6 +1,6 @@
 // glance/shaders/gl/render.glsl -- what the stages of the OpenGL backend (src/gl/passes.cpp,
 // docs/GL.md) share: the CPU's pinhole camera per pixel, the nearest of a list of exact spheres,
-// the shadow map lookup and the surface colour of src/render/render.cpp (shading_normals, then
+// the shadow map lookup and the surface colour of src/render/integrator.cpp (shading_normals, then
 // shade_samples with shade() of shading.glsl, or an output variable). Concatenated after
 // version_330.glsl, constants.glsl, fresnel.glsl, envmap.glsl, shading.glsl and gl/constants.glsl
 // (AOV_*, BACKGROUND_*, SPHERES_PER_DRAW), before render_mesh.frag,

@@ -2,7 +2,7 @@
 // (docs/GL.md): the interpolated normal (not normalised; w = 1 marks a surface), the world
 // position with the mesh's material in w (Mesh::material + 1; 0 the render's own look), and the
 // base colour a file material varies by: its factor times its texture times the vertex colour
-// (src/render/render.cpp's Surfaces::at). render_shade.frag shades them with the camera's ray
+// (src/render/integrator.cpp's Surfaces::at). render_shade.frag shades them with the camera's ray
 // through the pixel (not the interpolated position: as the CPU). Concatenated after
 // version_330.glsl.
 
