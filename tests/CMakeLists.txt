@@ -45,6 +45,8 @@ target_link_libraries(test_texture_budget PRIVATE PkgConfig::ZLIB)
 glance_test(test_render render/test_render.cpp render/test_analytic_sphere.cpp render/test_polarizer.cpp
             render/test_layers.cpp)
 glance_test(test_surface render/test_surface_materials.cpp)
+# The options table (glance/options.h): defaults, ranges and fields against the library's checks.
+glance_test(test_options options/test_options.cpp)
 glance_test(test_cli LINK glance_cli cli/test_parse.cpp cli/test_bad_input.cpp cli/test_interrupt.cpp
   cli/test_fresnel_command.cpp cli/test_compare_plot.cpp cli/test_finite.cpp cli/test_aov.cpp cli/test_camera_choice.cpp
   cli/test_named_inputs.cpp)

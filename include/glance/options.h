@@ -22,6 +22,7 @@
 
 #include <glm/vec3.hpp>
 
+#include <algorithm>
 #include <functional>
 #include <limits>
 #include <optional>
@@ -73,7 +74,7 @@ struct RenderJob {
     bool quiet = false, timings = false;
     /// The keys set_option() was given (defaults are not), in order: what the user chose.
     std::vector<std::string_view> given;
-    bool was_given(std::string_view key) const;
+    bool was_given(std::string_view key) const { return std::find(given.begin(), given.end(), key) != given.end(); }
 };
 
 /// One option. Options of the same key may appear once per front end (compare's --size has its

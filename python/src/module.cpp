@@ -1139,6 +1139,19 @@ PYBIND11_MODULE(_glance, m) {
 
     m.def(
         "render", &render, "scene"_a, "env"_a, render_doc_text().c_str());
+    m.def(
+        "_render_options",
+        [] {
+            py::list rows;
+            static constexpr const char* kTypes[] = {"flag", "int", "number", "vec3", "size", "text", "list"};
+            for (const glance::OptionInfo& o : glance::render_options())
+                if (o.fronts & glance::front::python)
+                    rows.append(py::dict("key"_a = std::string(o.key), "type"_a = kTypes[int(o.type)],
+                                         "default"_a = python_default(o), "unit"_a = std::string(o.unit), "min"_a = o.min,
+                                         "max"_a = o.max, "choices"_a = std::vector<std::string>(o.choices.begin(), o.choices.end())));
+            return rows;
+        },
+        "The options table's rows render() takes (glance/options.h): key, type, default, unit, range, choices.");
     m.def("render_layers", &render_layers, "scene"_a, "env"_a, "layers"_a,
           "render_layers(scene, env, layers, **options) -> dict of float32 H x W x C arrays: 'beauty' (as render() "
           "returns it, premultiplied) and each layer named in layers (a name or a sequence of them, as `glance render "

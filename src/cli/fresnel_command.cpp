@@ -1,6 +1,7 @@
 // glance fresnel: reflectance against the angle of incidence, and Schlick's error per material.
 #include "commands.h"
 
+#include "glance/angles.h"
 #include "glance/error.h"
 #include "glance/fresnel.h"
 #include "glance/fresnel_model.h"
@@ -105,7 +106,7 @@ std::vector<double> parse_angles(const std::optional<std::string>& angles, const
 double decimal(float v) { return std::stod(fmt::format("{}", v)); }
 
 double deg_to_cos(double deg) {
-    return deg >= 90.0 ? 0.0 : std::cos(deg * std::numbers::pi / 180.0);
+    return deg >= 90.0 ? 0.0 : std::cos(radians(deg));
 }
 
 std::string format_of(const std::string& f) {

@@ -42,9 +42,9 @@ SceneObjects upload_scene(const Scene& scene, int max_texture) {
     // One shading pass per material drawn: a bound, so a file of 65536 materials is refused at
     // once instead of taking hours per frame.
     if (next.drawn_materials.size() > kMaxGlMaterials)
-        throw Error("OpenGL: the model draws " + std::to_string(next.drawn_materials.size()) +
-                    " materials, more than the " + std::to_string(kMaxGlMaterials) +
-                    " the OpenGL backend shades (one pass each); use --backend cpu");
+        throw Error("backend", "the model draws " + std::to_string(next.drawn_materials.size()) + " materials, more than the " +
+                                   std::to_string(kMaxGlMaterials) +
+                                   " the OpenGL backend shades (one pass each); the cpu backend has no such limit");
     for (const SurfaceTexture& t : scene.textures) {
         if (!uploadable(t)) continue;
         if (t.width > max_texture || t.height > max_texture)

@@ -6,6 +6,7 @@
 #include "glance/fresnel.h"
 #include "glance/fresnel_model.h"
 #include "glance/image.h"
+#include "glance/materials.h"
 #include "glance/scene.h"
 
 #include <fmt/core.h>
@@ -120,7 +121,7 @@ std::vector<OptionInfo> make_table() {
     add({.key = "f0", .type = T::Number, .form = "F0", .min = 0, .max = fresnel::kMaxF0,
          .help = "Reflectance at normal incidence in " + f0_range() + ", instead of {ior}", .fronts = kEvery, .fields = {"f0"},
          .set = [](RenderJob& j, const OptionValue& v) { j.settings.look.material.f0 = real(v); }});
-    add({.key = "material", .form = "NAME", .help = "Named material, instead of {ior} (see glance fresnel --help)",
+    add({.key = "material", .form = "NAME", .help = "Named material, instead of {ior}: " + material_names(),
          .fronts = kEvery, .fields = {"material", "conductor eta", "conductor k"},
          .set = [](RenderJob& j, const OptionValue& v) { apply_named_material(j.settings.look.material, text(v)); }});
     add({.key = "diffuse", .type = T::Vec3, .form = "R,G,B", .min = 0, .max = 1, .default_text = "0.3,0.05,0.035",
@@ -215,8 +216,6 @@ void check_number(const OptionInfo& o, double v, const std::string& as_given) {
 }
 
 } // namespace
-
-bool RenderJob::was_given(std::string_view key) const { return std::find(given.begin(), given.end(), key) != given.end(); }
 
 std::span<const OptionInfo> render_options() {
     static const std::vector<OptionInfo> table = make_table();

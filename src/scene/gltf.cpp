@@ -13,6 +13,7 @@
 // expanded. tinygltf reaches files only through callbacks that apply glance's file-access
 // policy (glance/file_access.h) with each buffer's declared byteLength, and decodes no image;
 // glance reads image files through the same policy.
+#include "glance/angles.h"
 #include "glance/error.h"
 #include "glance/file_access.h"
 #include "glance/scene.h"
@@ -575,7 +576,7 @@ class Reader {
         // points stay distinct in float wherever the camera is.
         sc.camera.look_at = glm::vec3(position + forward * std::max(1.0, glm::length(position)));
         sc.camera.up = glm::vec3(glm::dvec3(m * glm::dvec4(0.0, 1.0, 0.0, 0.0)));
-        sc.camera.fov_deg = float(p.yfov * (180.0 / std::numbers::pi));
+        sc.camera.fov_deg = float(degrees(p.yfov));
         if (p.aspectRatio > 0.0) sc.aspect = float(p.aspectRatio);
         try {
             sc.camera.validate();

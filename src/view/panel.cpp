@@ -7,14 +7,32 @@
 #include "glance/fresnel.h"
 #include "glance/materials.h"
 #include "glance/note_panels.h"
+#include "glance/options.h"
 
 #include <imgui.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <string>
 
 namespace glance::view {
+
+namespace {
+// A widget's range: the options table's (glance/options.h), as floats inside it, so that no value
+// the panel offers is one the checks refuse. Widgets clamp what is typed into them too.
+struct Range {
+    float lo, hi;
+};
+Range range_of(std::string_view key) {
+    const OptionInfo& o = *option(key, front::view);
+    float lo = float(o.min), hi = float(o.max);
+    if (double(lo) < o.min) lo = std::nextafter(lo, INFINITY); // the float nearest the bound, inside it
+    if (double(hi) > o.max) hi = std::nextafter(hi, -INFINITY);
+    return {lo, hi};
+}
+constexpr ImGuiSliderFlags kClamp = ImGuiSliderFlags_AlwaysClamp;
+} // namespace
 
 bool draw_panel(ViewState& state, const PanelStatus& status) {
     if (!state.show_panel) return false;
@@ -101,7 +119,8 @@ bool draw_panel(ViewState& state, const PanelStatus& status) {
         if (ImGui::IsItemHovered()) ImGui::SetTooltip("An ideal linear polarizer in front of the lens (switches to exact Fresnel)");
         if (l.polarizer_deg) {
             float deg = *l.polarizer_deg;
-            if (ImGui::SliderFloat("filter angle", &deg, -90.0f, 90.0f, "%.0f deg")) {
+            // The filter's whole turn is 180 degrees: [-90, 90] of the table's range covers it.
+            if (ImGui::SliderFloat("filter angle", &deg, -90.0f, 90.0f, "%.0f deg", kClamp)) {
                 l.polarizer_deg = deg;
                 look = true;
             }
@@ -116,10 +135,14 @@ bool draw_panel(ViewState& state, const PanelStatus& status) {
             if (fields.surface_mode == 2) apply_named_material(m, optical_materials()[std::size_t(fields.material_index)].name);
             look = true;
         }
-        if (fields.surface_mode == 0) look |= ImGui::DragFloat("IOR (eta)", &m.ior, 0.005f, 0.01f, 100.0f, "%.3f", ImGuiSliderFlags_Logarithmic);
+        if (fields.surface_mode == 0) {
+            const Range r = range_of("ior");
+            look |= ImGui::DragFloat("IOR (eta)", &m.ior, 0.005f, r.lo, r.hi, "%.3f", ImGuiSliderFlags_Logarithmic | kClamp);
+        }
         if (fields.surface_mode == 1) {
             float f0 = m.f0.value_or(0.04f);
-            if (ImGui::SliderFloat("F0", &f0, 0.0f, 1.0f)) {
+            const Range r = range_of("f0");
+            if (ImGui::SliderFloat("F0", &f0, r.lo, r.hi, "%.4f", kClamp)) {
                 m.f0 = f0;
                 look = true;
             }
@@ -139,7 +162,8 @@ bool draw_panel(ViewState& state, const PanelStatus& status) {
         }
         look |= ImGui::ColorEdit3("kd (diffuse)", &m.diffuse.x);
         look |= ImGui::ColorEdit3("ks (specular)", &m.specular.x);
-        look |= ImGui::SliderFloat("shininess", &m.shininess, 1.0f, 10000.0f, "%.1f", ImGuiSliderFlags_Logarithmic);
+        const Range shininess = range_of("shininess");
+        look |= ImGui::SliderFloat("shininess", &m.shininess, shininess.lo, shininess.hi, "%.1f", ImGuiSliderFlags_Logarithmic | kClamp);
     }
 
     if (ImGui::CollapsingHeader("Environment and image")) {
@@ -148,8 +172,9 @@ bool draw_panel(ViewState& state, const PanelStatus& status) {
         ImGui::SameLine();
         if (ImGui::RadioButton("8-bit map (image c)", &range, 1)) map = true;
         state.range() = EnvRange(range);
-        env |= ImGui::SliderFloat("rotation", &state.rotate(), -180.0f, 180.0f, "%.1f deg");
-        ImGui::SliderFloat("exposure", &output.exposure, -10.0f, 10.0f, "%.2f stops");
+        env |= ImGui::SliderFloat("rotation", &state.rotate(), -180.0f, 180.0f, "%.1f deg"); // a whole turn (any angle is taken)
+        const Range exposure = range_of("exposure");
+        ImGui::SliderFloat("exposure", &output.exposure, exposure.lo, exposure.hi, "%.2f stops", kClamp);
         const char* tones[] = {"none", "Reinhard", "ACES"};
         int tone = int(output.tone_map);
         if (ImGui::Combo("tone map", &tone, tones, 3)) output.tone_map = ToneMap(tone);
@@ -160,8 +185,10 @@ bool draw_panel(ViewState& state, const PanelStatus& status) {
         }
         if (fields.background_mode == 1) look |= ImGui::ColorEdit3("colour", &settings.film.background.colour.x, ImGuiColorEditFlags_Float);
         look |= ImGui::Checkbox("shadows (shadow map)", &l.shadows);
-        look |= ImGui::SliderInt("samples per pixel", &settings.film.spp, 1, 64);
-        if (ImGui::SliderFloat("field of view", &settings.camera.fov_deg, 5.0f, 120.0f, "%.1f deg")) look = true;
+        const Range spp = range_of("spp"), fov = range_of("fov");
+        look |= ImGui::SliderInt("samples per pixel", &settings.film.spp, int(spp.lo), int(spp.hi), "%d", ImGuiSliderFlags_Logarithmic | kClamp);
+        if (ImGui::SliderFloat("field of view", &settings.camera.fov_deg, fov.lo, fov.hi, "%.1f deg", ImGuiSliderFlags_Logarithmic | kClamp))
+            look = true;
     }
 
     if (ImGui::CollapsingHeader("Camera and files")) {

@@ -1,4 +1,6 @@
 #include "cli/cli.h"
+#include "cli/commands.h"
+#include "support.h"
 #include <glance/error.h>
 
 #include <gtest/gtest.h>
@@ -52,5 +54,32 @@ TEST(Parse, ErrorsAreOneLineAndNameTheOption) {
         const std::string m = e.what();
         EXPECT_NE(m.find("--camera-pos"), std::string::npos);
         EXPECT_EQ(m.find('\n'), std::string::npos);
+    }
+}
+
+// The flags of render, compare and view are the options table's rows (glance/options.h): each
+// row of a command is in its --help with its value's form and its default, and nothing else is.
+TEST(CliOptions, EveryCommandsHelpIsItsRowsOfTheTable) {
+    struct Command {
+        const char* name;
+        unsigned front;
+    };
+    for (const Command c : {Command{"render", front::render}, Command{"compare", front::compare}, Command{"view", front::view}}) {
+        const test::RunResult help = test::run_glance(std::string(c.name) + " --help");
+        ASSERT_EQ(help.status, 0) << help.err;
+        int rows = 0;
+        for (const OptionInfo& o : render_options()) {
+            const bool takes = (o.fronts & c.front) != 0;
+            const std::string name = o.positional ? std::string(o.key) : flag_of(o.key);
+            const std::string shown = name + (o.type == OptionType::Flag ? "" : " " + std::string(o.form)) +
+                                      (o.default_text.empty() ? "" : "=" + std::string(o.default_text));
+            if (takes) {
+                ++rows;
+                EXPECT_NE(help.out.find(shown), std::string::npos) << c.name << ": " << shown << "\n" << help.out;
+            } else if (!o.positional && !option(o.key, c.front)) {
+                EXPECT_EQ(help.out.find(name + " "), std::string::npos) << c.name << " lists " << name;
+            }
+        }
+        EXPECT_GT(rows, 25) << c.name;
     }
 }

@@ -201,7 +201,9 @@ TEST(GlRender, TooManyMaterialsAreRefusedNamingTheCpuBackend) {
         ADD_FAILURE() << "300 materials accepted";
     } catch (const glance::Error& e) {
         EXPECT_NE(std::string(e.what()).find("300 materials"), std::string::npos) << e.what();
-        EXPECT_NE(std::string(e.what()).find("--backend cpu"), std::string::npos) << e.what();
+        // The library names its field; the program says "--backend: ...", Python "backend: ...".
+        EXPECT_EQ(e.field(), "backend") << e.what();
+        EXPECT_NE(e.problem().find("the cpu backend"), std::string::npos) << e.what();
     }
 }
 TEST(GlRender, TeapotMatchesCpu) { compare(glance::load_scene("teapot"), default_env(), "schlick", "teapot schlick"); }

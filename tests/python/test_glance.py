@@ -5,6 +5,7 @@ GLANCE is the glance program of the same build; PYTHONPATH holds build/python.
 import csv
 import io
 import os
+import pathlib
 import subprocess
 import tempfile
 
@@ -338,3 +339,41 @@ def test_help_lists_every_option():
     for option in ("size", "spp", "fov", "camera_pos", "look_at", "up", "blend", "ior", "f0", "material", "diffuse",
                    "specular", "shininess", "shadows", "background", "threads", "backend"):
         assert option in doc, option
+
+
+def test_render_keywords_docstring_and_stub_are_the_options_table():
+    # The keywords, their defaults and their types come from one table (glance/options.h): the
+    # docstring is made from it, and the stub that type checkers read must say the same.
+    import ast
+    rows = {r["key"]: r for r in glance._glance._render_options()}
+    assert {"size", "spp", "fov", "ior", "f0", "material", "shadows", "backend", "camera_pos"} <= set(rows)
+    doc = glance.render.__doc__
+    for key, r in rows.items():
+        assert "%s=%s" % (key, r["default"]) in doc, key
+    stub = ast.parse(pathlib.Path(os.path.dirname(glance.__file__), "__init__.pyi").read_text())
+    render = next(n for n in stub.body if isinstance(n, ast.FunctionDef) and n.name == "render")
+    annotations = {a.arg: ast.unparse(a.annotation) for a in render.args.kwonlyargs}
+    assert set(annotations) == set(rows)
+    expected = {"flag": "bool", "int": "int", "number": "float", "vec3": "Sequence[float]", "size": "Sequence[int]"}
+    for key, r in rows.items():
+        if r["type"] in expected:
+            assert annotations[key] == expected[r["type"]], key
+        elif r["choices"]:
+            assert annotations[key] == "Literal[%s]" % ", ".join(repr(c) for c in r["choices"]), key
+        else:
+            assert annotations[key].startswith("str"), key
+    # The ranges the table states are the ones render() holds to: each end of spp and ior renders,
+    # one step past it raises, naming the keyword.
+    scene, env = glance.Scene.load("sphere"), glance.Environment.load("default")
+    lo, hi = int(rows["spp"]["min"]), int(rows["spp"]["max"])
+    for spp in (lo, hi):
+        assert glance.render(scene, env, size=(1, 1), spp=spp).shape == (1, 1, 3)
+    for spp in (lo - 1, hi + 1):
+        with pytest.raises(ValueError, match="^spp: "):
+            glance.render(scene, env, size=(1, 1), spp=spp)
+    lo, hi = rows["ior"]["min"], rows["ior"]["max"]
+    for ior in (lo, hi):
+        assert glance.render(scene, env, size=(2, 2), spp=1, ior=ior).shape == (2, 2, 3)
+    for ior in (lo * 0.999, hi * 1.001):
+        with pytest.raises(ValueError, match="^ior: "):
+            glance.render(scene, env, size=(2, 2), spp=1, ior=ior)
