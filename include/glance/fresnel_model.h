@@ -221,10 +221,6 @@ inline glm::vec3 reflectance(const FresnelParams& p, float c) {
     return f;
 }
 
-/// model_info(model).polarized under its former name, only for src/view's calls until they read
-/// the registry themselves; new code reads ModelInfo::polarized.
-constexpr bool has_sp_split(FresnelModel model) { return model_info(model).polarized; }
-
 /// R_s and R_p per channel for c = N·V (ModelInfo::polarized models; the others give {F, F}).
 inline fresnel::Polarized<glm::vec3> reflectance_sp(const FresnelParams& p, float c) {
     fresnel::Polarized<glm::vec3> r;

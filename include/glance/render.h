@@ -23,33 +23,52 @@
 #include <memory>
 #include <optional>
 #include <span>
+#include <variant>
 #include <vector>
 #include <string_view>
 
 namespace glance {
 
-/// A complex index n + ik per RGB channel (650, 550, 450 nm), relative to the outside medium.
+// What the light meets at the surface, one of three kinds: a material has exactly one, so "an
+// index or an F0 or a metal" is the type, not a rule to check.
+
+/// A dielectric by its relative index eta = n_inside / n_outside (below 1: seen from the
+/// denser side).
+struct DielectricIndex {
+    float eta = 1.5f;
+    bool operator==(const DielectricIndex&) const = default;
+};
+/// A dielectric given by its reflectance at normal incidence alone: Schlick's forms take F0 as
+/// given, the exact forms the index fresnel::ior_from_f0(F0) ≥ 1.
+struct DielectricF0 {
+    float f0 = 0.04f;
+    bool operator==(const DielectricF0&) const = default;
+};
+/// A conductor: a complex index n + ik per RGB channel (650, 550, 450 nm), relative to the
+/// outside medium. Exact uses the complex Fresnel per channel, Schlick each channel's F0;
+/// Cook–Torrance's form is for dielectrics only.
 struct ConductorIndex {
     glm::vec3 eta{1.0f};
     glm::vec3 k{0.0f};
+    bool operator==(const ConductorIndex&) const = default;
 };
+using SurfaceIndex = std::variant<DielectricIndex, DielectricF0, ConductorIndex>;
 
 struct Material {
     glm::vec3 diffuse{0.30f, 0.05f, 0.035f};
     glm::vec3 specular{0.5f};
     float shininess = 80.0f;
-    float ior = 1.5f;            ///< relative index eta = n_inside / n_outside
-    std::optional<float> f0;     ///< when set, replaces ior (exact forms use ior_from_f0)
-    /// When set, the surface is a conductor: exact uses the complex Fresnel per channel and
-    /// Schlick uses each channel's F0; Cook–Torrance's form is for dielectrics only.
-    std::optional<ConductorIndex> conductor;
+    SurfaceIndex surface = DielectricIndex{};
+    /// The conductor's index, or nullptr for a dielectric.
+    const ConductorIndex* conductor() const { return std::get_if<ConductorIndex>(&surface); }
 };
 
 /// The Fresnel interface a material presents (checks its indices: fields "ior", "f0",
 /// "conductor eta", "conductor k").
 GLANCE_API Interface interface_of(const Material& material);
 
-/// Sets ior or conductor from a named material (glance/materials.h); throws for unknown names.
+/// Sets the surface from a named material (glance/materials.h): its index, or a conductor's
+/// complex index; throws for unknown names.
 GLANCE_API void apply_named_material(Material& material, std::string_view name);
 
 struct Background {

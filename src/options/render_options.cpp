@@ -117,10 +117,10 @@ std::vector<OptionInfo> make_table() {
 
     add({.key = "ior", .type = T::Number, .form = "ETA", .min = fresnel::kMinEta, .max = fresnel::kMaxEta, .default_text = "1.5",
          .help = "Relative index of refraction eta in " + range_text(fresnel::kMinEta, fresnel::kMaxEta), .fronts = kEvery,
-         .fields = {"ior"}, .set = [](RenderJob& j, const OptionValue& v) { j.settings.look.material.ior = real(v); }});
+         .fields = {"ior"}, .set = [](RenderJob& j, const OptionValue& v) { j.settings.look.material.surface = DielectricIndex{real(v)}; }});
     add({.key = "f0", .type = T::Number, .form = "F0", .min = 0, .max = fresnel::kMaxF0,
          .help = "Reflectance at normal incidence in " + f0_range() + ", instead of {ior}", .fronts = kEvery, .fields = {"f0"},
-         .set = [](RenderJob& j, const OptionValue& v) { j.settings.look.material.f0 = real(v); }});
+         .set = [](RenderJob& j, const OptionValue& v) { j.settings.look.material.surface = DielectricF0{real(v)}; }});
     add({.key = "material", .form = "NAME", .help = "Named material, instead of {ior}: " + material_names(),
          .fronts = kEvery, .fields = {"material", "conductor eta", "conductor k"},
          .set = [](RenderJob& j, const OptionValue& v) { apply_named_material(j.settings.look.material, text(v)); }});

@@ -16,20 +16,15 @@ namespace glance {
 namespace fr = glance::fresnel;
 
 Interface interface_of(const Material& m) {
-    if (m.conductor) return conductor_interface(m.conductor->eta, m.conductor->k);
-    if (m.f0) return dielectric_interface_from_f0(*m.f0);
-    return dielectric_interface(m.ior);
+    if (const auto* c = std::get_if<ConductorIndex>(&m.surface)) return conductor_interface(c->eta, c->k);
+    if (const auto* f = std::get_if<DielectricF0>(&m.surface)) return dielectric_interface_from_f0(f->f0);
+    return dielectric_interface(std::get<DielectricIndex>(m.surface).eta);
 }
 
 void apply_named_material(Material& material, std::string_view name) {
     const OpticalMaterial& m = find_material(name);
-    if (m.conductor) {
-        material.conductor = ConductorIndex{m.eta, m.k};
-    } else {
-        material.ior = m.ior;
-        material.conductor.reset();
-    }
-    material.f0.reset();
+    if (m.conductor) material.surface = ConductorIndex{m.eta, m.k};
+    else material.surface = DielectricIndex{m.ior};
 }
 
 namespace {
@@ -56,10 +51,9 @@ FresnelParams validate_look(const Look& look) {
     if (!in_unit_cube(m.diffuse)) throw Error("diffuse", "each component must be in [0, 1]");
     if (!in_unit_cube(m.specular)) throw Error("specular", "each component must be in [0, 1]");
     if (!(m.shininess >= 0.0f && m.shininess <= kMaxShininess)) throw Error("shininess", "must be in [0, 1e6]");
-    // The index that describes the surface: an ior that f0 or a conductor replaces is not used,
-    // so it is not checked either (a value the user never gave could not be refused sensibly).
-    if (m.f0) fr::check_f0(*m.f0, "f0");
-    else if (!m.conductor) fr::check_eta(m.ior, "ior");
+    // The kind of surface the material has is the only one checked: there is no other.
+    if (const auto* f = std::get_if<DielectricF0>(&m.surface)) fr::check_f0(f->f0, "f0");
+    if (const auto* d = std::get_if<DielectricIndex>(&m.surface)) fr::check_eta(d->eta, "ior");
     const FresnelParams blend = resolve_fresnel(look.fresnel, interface_of(m)); // the indices' ranges, the model's parameter and surface
     if (look.polarizer_deg) {
         if (!std::isfinite(*look.polarizer_deg) || std::abs(*look.polarizer_deg) > kMaxPolarizerDeg)

@@ -103,7 +103,9 @@ std::vector<ResolvedSurface> resolve_surfaces(const Scene& scene, const Look& lo
         const bool ior_zero = m.ior && *m.ior == 0.0f; // KHR_materials_ior: F0 = 1
         if (m.ior && !ior_zero && !(*m.ior >= fresnel::kMinEta && *m.ior <= fresnel::kMaxEta))
             throw fail(fmt::format("ior {:g} is outside [{:g}, {:g}]", *m.ior, fresnel::kMinEta, fresnel::kMaxEta));
-        const float ior = m.ior.value_or(m.gltf ? 1.5f : look.material.ior);
+        // An OBJ material without an index takes the look's, or 1.5 where the look is no index.
+        const auto* look_index = std::get_if<DielectricIndex>(&look.material.surface);
+        const float ior = m.ior.value_or(m.gltf || !look_index ? 1.5f : look_index->eta);
         r.f0_dielectric = glm::vec3(ior_zero ? 1.0f : float(fresnel::f0_from_ior(double(ior))));
         if (keep.surface) { // --ior, --f0 or --material: the look's surface, and no metal of the file's
             r.metallic = 0.0f;

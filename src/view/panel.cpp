@@ -70,10 +70,10 @@ bool draw_panel(ViewState& state, const PanelStatus& status) {
         const ModelInfo& info = model_info(l.fresnel.model);
         if (ImGui::BeginCombo("Fresnel", std::string(info.label).c_str())) {
             for (const ModelInfo& mi : fresnel_models()) {
-                if (!applies_to(mi.id, m.conductor.has_value())) continue;
+                if (!applies_to(mi.id, m.conductor() != nullptr)) continue;
                 if (ImGui::Selectable(std::string(mi.label).c_str(), mi.id == l.fresnel.model)) {
                     l.fresnel = FresnelChoice{mi.id};
-                    if (!has_sp_split(mi.id)) l.polarizer_deg.reset(); // the filter needs s and p
+                    if (!mi.polarized) l.polarizer_deg.reset(); // the filter needs s and p
                     if (mi.parameter.required) l.fresnel = {mi.id, 1, {0.5, 0.5, 0.5}};
                     look = true;
                 }
@@ -110,7 +110,7 @@ bool draw_panel(ViewState& state, const PanelStatus& status) {
         if (ImGui::Checkbox("polarizing filter", &filter)) {
             if (filter) {
                 l.polarizer_deg = 0.0f;
-                if (!has_sp_split(l.fresnel.model)) l.fresnel = FresnelChoice{FresnelModel::Exact};
+                if (!model_info(l.fresnel.model).polarized) l.fresnel = FresnelChoice{FresnelModel::Exact};
             } else {
                 l.polarizer_deg.reset();
             }
@@ -129,23 +129,24 @@ bool draw_panel(ViewState& state, const PanelStatus& status) {
 
     if (ImGui::CollapsingHeader("Surface")) {
         const char* modes[] = {"IOR", "F0", "named material"};
+        // The modes are the surface's kinds, in SurfaceIndex's order; a dielectric keeps its
+        // reflectance from one mode to the other (the same surface), a metal gives way to glass.
         if (ImGui::Combo("index from", &fields.surface_mode, modes, 3)) {
-            if (fields.surface_mode == 0) { m.f0.reset(); m.conductor.reset(); }
-            if (fields.surface_mode == 1) { m.f0 = fresnel::f0_from_ior(m.ior); m.conductor.reset(); }
+            const auto* index = std::get_if<DielectricIndex>(&m.surface);
+            const auto* f0 = std::get_if<DielectricF0>(&m.surface);
+            const float eta = index ? index->eta : f0 ? fresnel::ior_from_f0(f0->f0) : 1.5f;
+            if (fields.surface_mode == 0) m.surface = DielectricIndex{eta};
+            if (fields.surface_mode == 1) m.surface = DielectricF0{f0 ? f0->f0 : fresnel::f0_from_ior(eta)};
             if (fields.surface_mode == 2) apply_named_material(m, optical_materials()[std::size_t(fields.material_index)].name);
             look = true;
         }
-        if (fields.surface_mode == 0) {
+        if (auto* index = std::get_if<DielectricIndex>(&m.surface); index && fields.surface_mode == 0) {
             const Range r = range_of("ior");
-            look |= ImGui::DragFloat("IOR (eta)", &m.ior, 0.005f, r.lo, r.hi, "%.3f", ImGuiSliderFlags_Logarithmic | kClamp);
+            look |= ImGui::DragFloat("IOR (eta)", &index->eta, 0.005f, r.lo, r.hi, "%.3f", ImGuiSliderFlags_Logarithmic | kClamp);
         }
-        if (fields.surface_mode == 1) {
-            float f0 = m.f0.value_or(0.04f);
+        if (auto* f0 = std::get_if<DielectricF0>(&m.surface); f0 && fields.surface_mode == 1) {
             const Range r = range_of("f0");
-            if (ImGui::SliderFloat("F0", &f0, r.lo, r.hi, "%.4f", kClamp)) {
-                m.f0 = f0;
-                look = true;
-            }
+            look |= ImGui::SliderFloat("F0", &f0->f0, r.lo, r.hi, "%.4f", kClamp);
         }
         if (fields.surface_mode == 2) {
             const auto all = optical_materials();
@@ -154,7 +155,7 @@ bool draw_panel(ViewState& state, const PanelStatus& status) {
                     if (ImGui::Selectable(std::string(all[i].name).c_str(), int(i) == fields.material_index)) {
                         fields.material_index = int(i);
                         apply_named_material(m, all[i].name);
-                        if (!applies_to(l.fresnel.model, m.conductor.has_value())) l.fresnel = FresnelChoice{FresnelModel::Schlick};
+                        if (!applies_to(l.fresnel.model, m.conductor() != nullptr)) l.fresnel = FresnelChoice{FresnelModel::Schlick};
                         look = true;
                     }
                 ImGui::EndCombo();

@@ -121,11 +121,11 @@ void ViewState::spin(float degrees) {
 // The panel's fields for what RenderSettings holds in other forms, from settings_.
 void ViewState::sync_fields() {
     const Material& m = settings_.look.material;
-    fields_.surface_mode = m.conductor ? 2 : m.f0 ? 1 : 0;
-    if (fields_.surface_mode == 2) { // which named metal: the one whose index the material holds
+    fields_.surface_mode = int(m.surface.index()); // the panel's modes are SurfaceIndex's kinds, in order
+    if (const ConductorIndex* c = m.conductor()) { // which named metal: the one whose index the material holds
         const auto all = optical_materials();
         for (std::size_t i = 0; i < all.size(); ++i)
-            if (all[i].conductor && all[i].eta == m.conductor->eta) fields_.material_index = int(i);
+            if (all[i].conductor && all[i].eta == c->eta) fields_.material_index = int(i);
     }
     fields_.background_mode = int(settings_.film.background.kind);
 }
@@ -189,7 +189,7 @@ void ViewState::set_panel(int index) {
     const NotePanel panel = note_panels(settings_.look.material)[std::size_t(index)];
     RenderSettings next = settings_;
     next.look.fresnel = panel.fresnel;
-    if (!has_sp_split(panel.fresnel.model)) next.look.polarizer_deg.reset(); // the note's panels have no filter
+    if (!model_info(panel.fresnel.model).polarized) next.look.polarizer_deg.reset(); // the note's panels have no filter
     bool taken = false;
     if (panel.range != current_range_) {
         range_ = panel.range;
@@ -250,7 +250,7 @@ bool ViewState::environment_changed(const RenderSettings& next, bool upload_map)
 // device, would block the window's thread.
 bool ViewState::drop(const std::string& path) {
     const std::string ext = lower_extension(path);
-    const bool built_in = path == "sphere" || path == "torus" || path == "teapot";
+    const bool built_in = is_builtin_model(path);
     try {
         struct stat st {};
         if (!built_in && ::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {

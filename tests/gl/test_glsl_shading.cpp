@@ -199,7 +199,7 @@ TEST_F(GlslShading, ShadeMatchesShadingH) {
     std::vector<std::pair<std::string, glance::Look>> looks(5);
     looks[0].first = "default look (schlick, glass)";
     looks[1].first = "gold, f82-tint";
-    looks[1].second.material.conductor =
+    looks[1].second.material.surface =
         glance::ConductorIndex{glance::find_material("gold").eta, glance::find_material("gold").k};
     looks[1].second.fresnel = glance::parse_fresnel_model("f82-tint");
     looks[2].first = "exact, s = 0";
@@ -209,7 +209,7 @@ TEST_F(GlslShading, ShadeMatchesShadingH) {
     looks[3].second.material.diffuse = looks[3].second.material.specular = glm::vec3(0.0f);
     looks[3].second.fresnel = glance::parse_fresnel_model("cook-torrance");
     looks[4].first = "inside glass, schlick:0.8";
-    looks[4].second.material.ior = 1.0f / 1.5f;
+    looks[4].second.material.surface = glance::DielectricIndex{1.0f / 1.5f};
     looks[4].second.fresnel = glance::parse_fresnel_model("schlick:0.8");
 
     constexpr int kSamples = 4096;
@@ -268,15 +268,15 @@ TEST_F(GlslShading, LayersMatchShadingH) {
     looks[0].first = "exact, glass";
     looks[0].second.fresnel = glance::parse_fresnel_model("exact");
     looks[1].first = "exact, inside glass";
-    looks[1].second.material.ior = 1.0f / 1.5f;
+    looks[1].second.material.surface = glance::DielectricIndex{1.0f / 1.5f};
     looks[1].second.fresnel = glance::parse_fresnel_model("exact");
     looks[2].first = "gold, conductor";
-    looks[2].second.material.conductor =
+    looks[2].second.material.surface =
         glance::ConductorIndex{glance::find_material("gold").eta, glance::find_material("gold").k};
     looks[2].second.fresnel = glance::parse_fresnel_model("conductor");
     looks[3].first = "default look (schlick, glass)";
     looks[4].first = "copper, f82-tint";
-    looks[4].second.material.conductor =
+    looks[4].second.material.surface =
         glance::ConductorIndex{glance::find_material("copper").eta, glance::find_material("copper").k};
     looks[4].second.fresnel = glance::parse_fresnel_model("f82-tint");
 

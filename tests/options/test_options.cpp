@@ -79,7 +79,7 @@ TEST(OptionsTable, DefaultsAreTheLibrarysOwn) {
     EXPECT_EQ(s.look.material.diffuse, library.look.material.diffuse);
     EXPECT_EQ(s.look.material.specular, library.look.material.specular);
     EXPECT_EQ(s.look.material.shininess, library.look.material.shininess);
-    EXPECT_EQ(s.look.material.ior, library.look.material.ior);
+    EXPECT_EQ(s.look.material.surface, library.look.material.surface);
     EXPECT_EQ(s.look.fresnel, library.look.fresnel);
     EXPECT_EQ(s.runtime.threads, library.runtime.threads);
     EXPECT_EQ(job.write.exposure, WriteOptions{}.exposure);

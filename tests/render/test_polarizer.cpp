@@ -40,7 +40,7 @@ RenderSettings mirror_only(std::optional<float> deg, int spp = 1) {
     s.camera.position = {0, 0, float(kDistance)};
     s.camera.fov_deg = float(kFov);
     s.look.material.diffuse = s.look.material.specular = glm::vec3(0.0f);
-    s.look.material.ior = float(kEta);
+    s.look.material.surface = DielectricIndex{float(kEta)};
     s.look.fresnel = parse_fresnel_model("exact");
     s.look.polarizer_deg = deg;
     return s;

@@ -65,7 +65,7 @@ TEST(Shade, BlendIsTheFresnelOfTheViewAngle) {
         const glm::vec3 v(std::sin(t), 0.0f, std::cos(t));
         EXPECT_NEAR(shade_look(env, s, n, v, 1.0f).y, 2.0f * fresnel::dielectric(std::cos(t), 1.5f), 1e-5);
     }
-    s.material.f0 = 0.04f;
+    s.material.surface = DielectricF0{0.04f};
     s.fresnel = parse_fresnel_model("schlick:0.5");
     EXPECT_NEAR(shade_look(env, s, n, glm::normalize(glm::vec3(1, 0, 1e-4f)), 1.0f).x, 2.0f * 0.5f, 1e-3);
 }
@@ -142,10 +142,10 @@ TEST(RenderBadInput, SettingsOutOfRange) {
     s.film.spp = 0;
     EXPECT_THROW(validate(s), Error);
     s = {};
-    s.look.material.ior = -1.0f;
+    s.look.material.surface = DielectricIndex{-1.0f};
     EXPECT_THROW(validate(s), Error);
     s = {};
-    s.look.material.f0 = 1.0f;
+    s.look.material.surface = DielectricF0{1.0f};
     EXPECT_THROW(validate(s), Error);
     s = {};
     s.look.material.diffuse.x = 2.0f;
@@ -169,16 +169,16 @@ TEST(Shade, NamedConductorUsesComplexFresnelPerChannel) {
     s.fresnel = parse_fresnel_model("cook-torrance");
     EXPECT_THROW(validate(RenderSettings{{}, {}, s, {}}), Error) << "the closed form is for dielectrics";
     apply_named_material(s.material, "water");
-    EXPECT_FALSE(s.material.conductor.has_value());
-    EXPECT_FLOAT_EQ(s.material.ior, 1.333f);
+    EXPECT_EQ(s.material.conductor(), nullptr);
+    EXPECT_FLOAT_EQ(std::get<DielectricIndex>(s.material.surface).eta, 1.333f);
     EXPECT_THROW(apply_named_material(s.material, "mithril"), Error);
 }
 
 TEST(RenderBadInput, SettingsUseTheFresnelRangesAndNameTheirFields) {
     RenderSettings s;
-    s.look.material.ior = 1000.0f;
+    s.look.material.surface = DielectricIndex{1000.0f};
     EXPECT_NO_THROW(validate(s));
-    s.look.material.ior = 0.001f;
+    s.look.material.surface = DielectricIndex{0.001f};
     EXPECT_NO_THROW(validate(s));
     const auto field_of = [](const RenderSettings& bad) {
         try {
@@ -189,23 +189,22 @@ TEST(RenderBadInput, SettingsUseTheFresnelRangesAndNameTheirFields) {
         }
         return std::string("(accepted)");
     };
-    s.look.material.ior = 1001.0f;
+    s.look.material.surface = DielectricIndex{1001.0f};
     EXPECT_EQ(field_of(s), "ior");
-    // An ior that f0 or a conductor replaces is not the surface's: not checked (issue 23's
-    // review found it refused though unused).
-    s.look.material.f0 = 0.04f;
+    // An F0 or a conductor replaces the index: the material holds one kind of surface, and only
+    // it is checked (issue 23's review found an unused ior refused).
+    s.look.material.surface = DielectricF0{0.04f};
     EXPECT_EQ(field_of(s), "(accepted)");
-    s.look.material.f0.reset();
     apply_named_material(s.look.material, "gold");
-    s.look.material.ior = std::numeric_limits<float>::quiet_NaN();
     EXPECT_EQ(field_of(s), "(accepted)");
+    EXPECT_NE(s.look.material.conductor(), nullptr);
     s = {};
-    s.look.material.f0 = 0.999f;
+    s.look.material.surface = DielectricF0{0.999f};
     EXPECT_EQ(field_of(s), "f0");
     s = {};
-    s.look.material.conductor = ConductorIndex{glm::vec3(0.2f), glm::vec3(1e4f)};
+    s.look.material.surface = ConductorIndex{glm::vec3(0.2f), glm::vec3(1e4f)};
     EXPECT_EQ(field_of(s), "conductor k");
-    s.look.material.conductor = ConductorIndex{glm::vec3(0.0f), glm::vec3(3.0f)};
+    s.look.material.surface = ConductorIndex{glm::vec3(0.0f), glm::vec3(3.0f)};
     EXPECT_EQ(field_of(s), "conductor eta");
     s = {};
     s.look.fresnel = {FresnelModel::Schlick, 1, {std::numeric_limits<double>::quiet_NaN(), 0.0, 0.0}};

@@ -147,7 +147,7 @@ TEST(ViewState, KeysAreNamedAsTheScriptAndTheWindowNameThem) {
 TEST(ViewState, KeysOneToFourAreTheNotesPanelsAndChangeNothingElse) {
     glance::view::ViewJob job = job_for();
     job.settings.look.shadows = true;
-    job.settings.look.material.ior = 1.33f;
+    job.settings.look.material.surface = glance::DielectricIndex{1.33f};
     job.settings.look.fresnel = {glance::FresnelModel::Exact};
     Made m(std::move(job));
     ViewState& s = m.state;
@@ -161,7 +161,7 @@ TEST(ViewState, KeysOneToFourAreTheNotesPanelsAndChangeNothingElse) {
         EXPECT_EQ(s.accepted()->get().look.fresnel, panels[std::size_t(i)].fresnel) << "not committed";
         EXPECT_EQ(s.map_range(), panels[std::size_t(i)].range);
         EXPECT_TRUE(s.settings().look.shadows);
-        EXPECT_EQ(s.settings().look.material.ior, 1.33f);
+        EXPECT_EQ(s.settings().look.material.surface, glance::SurfaceIndex{glance::DielectricIndex{1.33f}});
         expect_camera_eq(s.settings().camera, camera);
         EXPECT_EQ(s.messages.text, panels[std::size_t(i)].label);
         EXPECT_FALSE(s.messages.is_error);
