@@ -45,6 +45,9 @@ if(GLANCE_BUILD_TESTS)
     execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libubsan.so OUTPUT_VARIABLE ubsan OUTPUT_STRIP_TRAILING_WHITESPACE)
     list(APPEND env "LD_PRELOAD=${asan}:${ubsan}" "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
   endif()
+  # The module links the library only (ldd, nm -D): no CLI11, glance_cli, GLFW or ImGui.
+  add_test(NAME python.module_links_the_library_only
+    COMMAND ${PROJECT_SOURCE_DIR}/tools/check-library-words.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE:glance_python>)
   add_test(NAME python.pytest COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tests/python)
   set_tests_properties(python.pytest PROPERTIES ENVIRONMENT "${env}" TIMEOUT 600)
   # examples/fresnel.ipynb executed as CI executes it (Debian's jupyter-nbconvert, its python3

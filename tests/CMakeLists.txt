@@ -90,6 +90,8 @@ target_link_libraries(test_render PRIVATE TBB::tbb) # this_task_arena, to see th
 
 # libglance exports its API only: no standard-library instances, no CLI (cmake/libglance.map).
 add_test(NAME install.library_exports_only_the_api COMMAND ${PROJECT_SOURCE_DIR}/tools/check-exports.sh $<TARGET_FILE:glance>)
+# No library message names a command-line flag: the library names fields (docs/OPTIONS.md).
+add_test(NAME install.library_messages_name_no_flags COMMAND ${PROJECT_SOURCE_DIR}/tools/check-library-words.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME install.gl_library_exports_only_the_api
   COMMAND ${PROJECT_SOURCE_DIR}/tools/check-exports.sh $<TARGET_FILE:glance_gl> "glance::render_gl(")
 add_subdirectory(gl)
