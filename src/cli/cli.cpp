@@ -140,8 +140,8 @@ int run(int argc, char** argv) {
                                                           "Schlick with an 8-bit map, Schlick with the HDR map) on one sheet");
     add_render_options(*compare_cmd, compare_args, OptionSet::Compare);
     compare_cmd->add_option("--panels", panels,
-                            "Extra panels, comma-separated: fresnel-aov (F as an image), diff (|Schlick - exact| x 10), "
-                            "polarizer:DEG (exact Fresnel through a polarizing filter at DEG), or a Fresnel model:\n" + model_help());
+                            "Extra panels, comma-separated: " + aov_panels_help() +
+                                "polarizer:DEG (exact Fresnel through a polarizing filter at DEG), or a Fresnel model:\n" + model_help());
     compare_cmd->add_flag("--panels-only", panels_only, "Only the --panels, without the note's four");
 
     RenderArgs view_args;

@@ -91,6 +91,8 @@ struct ViewArgs {
 };
 int do_view(const RenderJob& job, const ViewArgs& view);
 int do_compare(const RenderJob& job, const std::string& panels, bool panels_only = false);
+/// compare --panels' output-variable words, for its help: "fresnel-aov (F as an image), diff (...), ".
+std::string aov_panels_help();
 int do_info(const std::string& path, bool json);
 
 struct FresnelArgs {

@@ -2,6 +2,7 @@
 #include "commands.h"
 #include "inputs.h"
 
+#include "glance/aov.h"
 #include "glance/canvas.h"
 #include "glance/error.h"
 #include "glance/note_panels.h"
@@ -25,6 +26,26 @@ struct Panel {
     std::optional<float> polarizer = std::nullopt;
 };
 
+// The output variables (glance/aov.h) a panel can show, of Schlick's F, by the words --panels takes
+// for them (the CLI's own, older than the table's names).
+struct AovPanel {
+    std::string_view word;
+    Aov aov;
+};
+constexpr AovPanel kAovPanels[] = {{"fresnel-aov", Aov::Fresnel}, {"diff", Aov::SchlickError}};
+
+// The sheet draws F clamped to [0, 1], and |Schlick − exact| times this in false colour.
+constexpr float kErrorScale = 10.0f;
+
+// How the sheet draws an output variable, for a label: "F as an image", "|Schlick - exact| x 10"; with
+// the Fresnel model where the variable's own label does not name it: "F (Schlick) as an image".
+std::string drawn(Aov aov, std::string_view model = {}) {
+    const std::string_view label = aov_info(aov).label;
+    const std::string of = !model.empty() && label.find(model) == std::string_view::npos ? fmt::format(" ({})", model) : "";
+    const std::string how = aov == Aov::SchlickError ? fmt::format(" x {:g}", kErrorScale) : " as an image";
+    return fmt::format("{}{}{}", label, of, how);
+}
+
 // Viridis (van der Walt & Smith, matplotlib 2015), five stops: a perceptually even false colour.
 glm::vec3 false_colour(float t) {
     constexpr glm::vec3 stops[5] = {{0.267f, 0.005f, 0.329f}, {0.229f, 0.322f, 0.546f}, {0.128f, 0.567f, 0.551f},
@@ -34,16 +55,21 @@ glm::vec3 false_colour(float t) {
     return glm::mix(stops[i], stops[i + 1], t - float(i));
 }
 
-// The note's four panels (glance/note_panels.h), then the extras: any Fresnel model of the registry, F itself
-// (fresnel-aov) or |Schlick − exact| (diff).
+const AovPanel* aov_panel(std::string_view word) {
+    for (const AovPanel& a : kAovPanels)
+        if (a.word == word) return &a;
+    return nullptr;
+}
+
+// The note's four panels (glance/note_panels.h), then the extras: any Fresnel model of the registry, an
+// output variable of Schlick's F (kAovPanels) or a polarizer.
 std::vector<Panel> panels_for(const std::string& extra, const Material& m, bool extra_only) {
     const FresnelChoice schlick{FresnelModel::Schlick};
     std::vector<Panel> p;
     if (!extra_only)
         for (const NotePanel& n : note_panels(m)) p.push_back({n.label, n.fresnel, n.range == EnvRange::Ldr});
     for (const std::string& name : split_model_list(extra)) {
-        if (name == "fresnel-aov") p.push_back({"F (Schlick) as an image", schlick, false, Aov::Fresnel});
-        else if (name == "diff") p.push_back({"|Schlick - exact| x 10", schlick, false, Aov::SchlickError});
+        if (const AovPanel* a = aov_panel(name)) p.push_back({drawn(a->aov, model_info(schlick.model).label), schlick, false, a->aov});
         else if (name.starts_with("polarizer:")) {
             const float deg = parse_number(name.substr(10), "--panels " + name);
             p.push_back({fmt::format("polarizer {:g} deg, exact, HDR", deg), {FresnelModel::Exact}, false, Aov::Shaded, deg});
@@ -57,6 +83,12 @@ std::vector<Panel> panels_for(const std::string& extra, const Material& m, bool 
 }
 
 } // namespace
+
+std::string aov_panels_help() {
+    std::string help;
+    for (const AovPanel& a : kAovPanels) help += fmt::format("{} ({}), ", a.word, drawn(a.aov));
+    return help;
+}
 
 int do_compare(const RenderJob& job, const std::string& extra, bool panels_only) {
     if (format_from_path(job.output) != ImageFormat::Png) throw Error(job.output + ": the comparison sheet is written as .png");
@@ -102,7 +134,7 @@ int do_compare(const RenderJob& job, const std::string& extra, bool panels_only)
                 float* dst = sheet.at(ox + x, oy + y);
                 glm::vec3 c;
                 if (panels[i].aov == Aov::Fresnel) c = glm::clamp(glm::vec3(src[0], src[1], src[2]), 0.0f, 1.0f);
-                else if (panels[i].aov == Aov::SchlickError) c = false_colour(10.0f * std::max({src[0], src[1], src[2]}));
+                else if (panels[i].aov == Aov::SchlickError) c = false_colour(kErrorScale * std::max({src[0], src[1], src[2]}));
                 else
                     for (int k = 0; k < 3; ++k) c[k] = linear_to_srgb(tone_map(src[k] * scale, job.write.tone_map));
                 dst[0] = c.x;

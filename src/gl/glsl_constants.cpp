@@ -6,6 +6,7 @@
 //   glance_glsl_constants backend  > shaders/gl/constants.glsl  (the OpenGL backend's stages)
 // A name below is the GLSL's; its value is always the C++'s. A switch without a default names
 // every enumerator, so a new one fails the build (-Wswitch under -Werror) until it has a name.
+#include "glance/aov.h"
 #include "glance/fresnel_model.h"
 #include "glance/image.h"
 #include "glance/render.h"
@@ -46,20 +47,11 @@ void define_float(const std::string& name, float value) {
     std::printf("#define %s %s\n", name.c_str(), text);
 }
 
-// "cook-torrance" -> "COOK_TORRANCE": the tables' own names (fresnel_models(), tone_maps()).
+// "cook-torrance" -> "COOK_TORRANCE": the tables' own names (fresnel_models(), tone_maps(), kAovs).
 std::string macro(std::string_view name) {
     std::string m;
     for (const char c : name) m += c == '-' ? '_' : char(std::toupper(static_cast<unsigned char>(c)));
     return m;
-}
-
-const char* name(Aov a) {
-    switch (a) {
-    case Aov::Shaded: return "SHADED";
-    case Aov::Fresnel: return "FRESNEL";
-    case Aov::SchlickError: return "SCHLICK_ERROR";
-    }
-    return nullptr;
 }
 
 const char* name(gl_detail::BackgroundDraw b) {
@@ -71,7 +63,7 @@ const char* name(gl_detail::BackgroundDraw b) {
     return nullptr;
 }
 
-// Every enumerator of E from 0 while name() knows it (the enums above are 0, 1, 2, ...).
+// Every enumerator of E from 0 while name() knows it (BackgroundDraw is 0, 1, 2, ...).
 template <class E> void define_all(const char* prefix) {
     for (int i = 0; const char* n = name(E(i)); ++i) define(std::string(prefix) + n, i);
 }
@@ -102,7 +94,7 @@ void library() {
 
 void backend() {
     std::printf("// The output variables the backend draws (GLANCE_AOV): int(glance::Aov::X).\n");
-    define_all<Aov>("AOV_");
+    for (const AovInfo& a : kAovs) define("AOV_" + macro(a.name), int(a.aov));
     std::printf("// What render_background.frag draws (GLANCE_BACKGROUND): src/gl/limits.h's BackgroundDraw.\n");
     define_all<gl_detail::BackgroundDraw>("BACKGROUND_");
     std::printf("// Spheres per draw, render.glsl's u_spheres: src/gl/limits.h's kSpheresPerDraw.\n");
