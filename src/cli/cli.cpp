@@ -77,37 +77,33 @@ std::vector<std::string> flags_of(const CLI::App& cmd) {
     return out;
 }
 
-// The form of each option's value in --help ("--size WxH"), instead of CLI11's "TEXT".
+// The form of each option's value in --help ("--steps N"), instead of CLI11's "TEXT", for the options
+// that are not the options table's: render, compare and view add the table's with its forms
+// (add_render_options), which keep them.
 void name_value_forms(CLI::App& app) {
     struct Form {
-        std::string_view command, option, form; // command "" matches every command
+        std::string_view command, option, form;
     };
     static constexpr Form kForms[] = {
-        {"", "model", "MODEL"},         {"", "env", "FILE|default"},       {"", "env-range", "hdr|ldr"},
-        {"", "env-rotate", "DEG"},      {"", "output", "FILE"},            {"", "size", "WxH"},
-        {"", "spp", "N"},               {"", "fov", "DEG"},                {"", "camera-pos", "X,Y,Z"},
-        {"", "look-at", "X,Y,Z"},       {"", "up", "X,Y,Z"},               {"", "blend", "MODEL"},
-        {"", "ior", "ETA"},             {"plot", "ior", "ETA,..."},        {"", "f0", "F0"},
-        {"", "material", "NAME"},       {"plot", "material", "NAME,..."},  {"", "diffuse", "R,G,B"},
-        {"", "specular", "R,G,B"},      {"", "shininess", "S"},            {"", "background", "env|R,G,B|transparent"},
-        {"", "exposure", "STOPS"},      {"", "tonemap", "none|reinhard|aces"}, {"", "threads", "N"},
-        {"", "max-side", "N"},          {"", "max-pixels", "N"},           {"", "max-file-mib", "MIB"},
-        {"", "backend", "cpu|gl"},      {"", "panels", "PANEL,..."},       {"fresnel", "model", "MODEL"},
-        {"", "f90", "F90"},             {"", "k", "K"},                    {"", "angles", "DEG,..."},
-        {"", "steps", "N"},             {"", "format", "table|csv|json"},  {"", "models", "MODEL,..."},
-        {"", "file", "FILE"},            {"", "frames", "N"},
-        {"", "screenshot", "FILE"},     {"", "spin", "DEG"},               {"", "drop", "FILE"},
-        {"", "keys", "KEYS"},            {"", "polarizer", "DEG"},          {"", "aov", "LAYER,..."},
+        {"compare", "panels", "PANEL,..."},
+        {"view", "frames", "N"},           {"view", "screenshot", "FILE"},     {"view", "spin", "DEG"},
+        {"view", "drop", "FILE"},          {"view", "keys", "KEYS"},
+        {"fresnel", "model", "MODEL"},     {"fresnel", "ior", "ETA"},          {"fresnel", "f0", "F0"},
+        {"fresnel", "f90", "F90"},         {"fresnel", "k", "K"},              {"fresnel", "material", "NAME"},
+        {"fresnel", "angles", "DEG,..."},  {"fresnel", "steps", "N"},          {"fresnel", "format", "table|csv|json"},
+        {"fresnel", "output", "FILE"},
+        {"plot", "output", "FILE"},        {"plot", "ior", "ETA,..."},         {"plot", "models", "MODEL,..."},
+        {"plot", "material", "NAME,..."},
+        {"info", "file", "FILE"},
     };
     for (CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; }))
         for (CLI::Option* o : sub->get_options()) {
-            if (!o->get_type_name().starts_with("TEXT")) continue; // flags and help have none
+            if (!o->get_type_name().starts_with("TEXT")) continue; // flags, help and the table's options
             const std::string name = o->get_single_name();
-            std::string_view form;
+            std::string_view form = "VALUE";
             for (const Form& f : kForms)
-                if (f.option == name && (f.command.empty() || f.command == sub->get_name()) && (form.empty() || !f.command.empty()))
-                    form = f.form;
-            o->type_name(std::string(form.empty() ? "VALUE" : form));
+                if (f.command == sub->get_name() && f.option == name) form = f.form;
+            o->type_name(std::string(form));
         }
 }
 
