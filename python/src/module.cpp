@@ -813,6 +813,13 @@ std::string python_default(const glance::OptionInfo& o) {
     return d;
 }
 
+/// The words of a table, joined for a docstring: "fresnel, fresnel_s, fresnel_p".
+template <class Rows, class Word> std::string joined(const Rows& rows, Word word) {
+    std::string out;
+    for (const auto& row : rows) out += (out.empty() ? "" : ", ") + std::string(word(row));
+    return out;
+}
+
 std::string render_doc();
 /// The docstring, made once and kept for the life of the module.
 const std::string& render_doc_text() {
@@ -1046,14 +1053,14 @@ PYBIND11_MODULE(_glance, m) {
     def_forms<double>(fresnel, "");
     def_forms<float>(fresnel, "_f32"); // glance.fresnel picks these when every array given is float32
 
-    fresnel.def(
-        "reflectance", &registry_reflectance, "model"_a, "cos_i"_a, py::kw_only(), "ior"_a = py::none(),
-        "f0"_a = py::none(), "k"_a = py::none(), "material"_a = py::none(),
-        "reflectance(model, cos_i, *, ior=None, f0=None, k=None, material=None): F by a model of the registry "
-        "(exact, cook-torrance, schlick[:F90], conductor, f82-tint[:TINT], constant:K), as `glance fresnel --model` "
-        "computes it, on a dielectric (ior, default 1.5, or f0), a conductor (ior and k) or a named material "
-        "(a conductor adds a last axis: R, G, B). cos_i in [-1, 1] and the rest in `glance fresnel`'s ranges, "
-        "else ValueError.");
+    static const std::string reflectance_doc =
+        "reflectance(model, cos_i, *, ior=None, f0=None, k=None, material=None): F by a model of the registry (" +
+        joined(glance::fresnel_models(), [](const glance::ModelInfo& i) { return i.syntax(); }) +
+        "), as `glance fresnel --model` computes it, on a dielectric (ior, default 1.5, or f0), a conductor (ior and "
+        "k) or a named material (a conductor adds a last axis: R, G, B). cos_i in [-1, 1] and the rest in `glance "
+        "fresnel`'s ranges, else ValueError.";
+    fresnel.def("reflectance", &registry_reflectance, "model"_a, "cos_i"_a, py::kw_only(), "ior"_a = py::none(),
+                "f0"_a = py::none(), "k"_a = py::none(), "material"_a = py::none(), reflectance_doc.c_str());
     py::list materials;
     for (const glance::OpticalMaterial& mat : glance::optical_materials())
         materials.append(py::dict("name"_a = std::string(mat.name), "conductor"_a = mat.conductor, "ior"_a = mat.ior,
@@ -1105,6 +1112,9 @@ PYBIND11_MODULE(_glance, m) {
                    "x" + std::to_string(e.image().height) + ">";
         });
 
+    static const std::string scene_load_doc =
+        "Loads .obj, .gltf, .glb (a regular file: FIFOs, devices, folders and '-' are refused), or a built-in "
+        "model: '" + glance::builtin_model_names("', '") + "'. Ctrl-C raises KeyboardInterrupt at once.";
     py::class_<glance::Scene>(m, "Scene", "Triangle meshes and spheres (glance/scene.h).")
         .def_static(
             "load",
@@ -1117,9 +1127,7 @@ PYBIND11_MODULE(_glance, m) {
                 remember_inputs(scene.files); // its .mtl, textures, glTF buffers and images
                 return scene;
             },
-            "path"_a,
-            "Loads .obj, .gltf, .glb (a regular file: FIFOs, devices, folders and '-' are refused), or a built-in "
-            "model: 'sphere', 'torus', 'teapot'. Ctrl-C raises KeyboardInterrupt at once.")
+            "path"_a, scene_load_doc.c_str())
         .def_property_readonly("triangles", &glance::Scene::triangle_count, "How many triangles.")
         .def_property_readonly(
             "spheres", [](const glance::Scene& s) { return s.spheres.size(); }, "How many spheres.")
@@ -1152,12 +1160,21 @@ PYBIND11_MODULE(_glance, m) {
             return rows;
         },
         "The options table's rows render() takes (glance/options.h): key, type, default, unit, range, choices.");
-    m.def("render_layers", &render_layers, "scene"_a, "env"_a, "layers"_a,
-          "render_layers(scene, env, layers, **options) -> dict of float32 H x W x C arrays: 'beauty' (as render() "
-          "returns it, premultiplied) and each layer named in layers (a name or a sequence of them, as `glance render "
-          "--aov`: fresnel, fresnel_s, fresnel_p, mirror, blinn_phong, normal, position, depth, light_visibility, uv, "
-          "material_id, alpha; docs/AOV.md), C its channels; mirror + blinn_phong is the beauty's colour with "
-          "background='transparent'. Options as render()'s; the cpu backend only.");
+    static const std::string render_layers_doc =
+        "render_layers(scene, env, layers, **options) -> dict of float32 H x W x C arrays: 'beauty' (as render() "
+        "returns it, premultiplied) and each layer named in layers (a name or a sequence of them, as `glance render "
+        "--aov`: " + joined(glance::layer_table(), [](const glance::LayerInfo& l) { return l.name; }) +
+        "; docs/AOV.md), C its channels; mirror + blinn_phong is the beauty's colour with "
+        "background='transparent'. Options as render()'s; the cpu backend only.";
+    m.def("render_layers", &render_layers, "scene"_a, "env"_a, "layers"_a, render_layers_doc.c_str());
+    m.def(
+        "_tone_maps",
+        [] {
+            std::vector<std::string> names;
+            for (const glance::ToneMapInfo& t : glance::tone_maps()) names.emplace_back(t.name);
+            return names;
+        },
+        "The tone maps' names (glance/image.h's tone_maps()): what write_image's tonemap takes.");
     m.def("write_image", &write_image, "path"_a, "image"_a, "exposure"_a = 0.0f, "tonemap"_a = "aces", "comment"_a = "",
           "Writes an H x W x 3 (or x 4, premultiplied as render() returns it) array of linear radiance as .png (tone "
           "mapped, sRGB, straight alpha), .exr (premultiplied), .hdr or .pfm, atomically, as `glance render` writes "

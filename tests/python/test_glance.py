@@ -377,3 +377,28 @@ def test_render_keywords_docstring_and_stub_are_the_options_table():
     for ior in (lo * 0.999, hi * 1.001):
         with pytest.raises(ValueError, match="^ior: "):
             glance.render(scene, env, size=(2, 2), spp=1, ior=ior)
+
+
+def test_write_image_tone_maps_are_the_tone_map_table():
+    # write_image's tonemap takes the names of glance/image.h's tone_maps(); the stub's Literal,
+    # which type checkers read, must list the same ones, and the module's default be one of them.
+    import ast
+    names = glance._glance._tone_maps()
+    assert {"none", "reinhard", "aces"} <= set(names)
+    stub = ast.parse(pathlib.Path(os.path.dirname(glance.__file__), "__init__.pyi").read_text())
+    write = next(n for n in stub.body if isinstance(n, ast.FunctionDef) and n.name == "write_image")
+    i = [a.arg for a in write.args.args].index("tonemap")
+    literal = write.args.args[i].annotation
+    assert ast.unparse(literal.value) == "Literal"
+    assert sorted(ast.literal_eval(e) for e in literal.slice.elts) == sorted(names)
+    default = ast.literal_eval(write.args.defaults[i - (len(write.args.args) - len(write.args.defaults))])
+    assert default in names
+    assert "tonemap: str = '%s'" % default in glance.write_image.__doc__
+    # Each name writes a PNG; another is refused, listing the table's names.
+    image = np.full((2, 2, 3), 0.5, np.float32)
+    with tempfile.TemporaryDirectory() as d:
+        for name in names:
+            glance.write_image(os.path.join(d, name + ".png"), image, tonemap=name)
+            assert os.path.getsize(os.path.join(d, name + ".png")) > 0
+        with pytest.raises(ValueError, match="valid: " + ", ".join(names)):
+            glance.write_image(os.path.join(d, "filmic.png"), image, tonemap="filmic")
