@@ -78,13 +78,14 @@ struct Background {
 /// A background kind as users write it: a word ("env", "transparent"), or the colour's form "r,g,b".
 struct BackgroundKindInfo {
     Background::Kind kind;
-    std::string_view name;
+    std::string_view name;  ///< as parse_background (glance/options.h) reads it
+    std::string_view label; ///< as a panel shows it
 };
-/// Every kind, in the enum's order: what parse_background (glance/options.h) reads.
+/// Every kind, in the enum's order.
 inline constexpr std::array<BackgroundKindInfo, 3> kBackgroundKinds = {{
-    {Background::Kind::Environment, "env"},
-    {Background::Kind::Colour, "r,g,b"},
-    {Background::Kind::Transparent, "transparent"},
+    {Background::Kind::Environment, "env", "environment"},
+    {Background::Kind::Colour, "r,g,b", "colour"},
+    {Background::Kind::Transparent, "transparent", "transparent"},
 }};
 
 /// What each pixel holds: the shaded colour, or an arbitrary output variable for inspection.

@@ -3,6 +3,7 @@
 // frame's edits are committed together at the end (a refused one is reported and undone).
 #include "view/panel.h"
 
+#include "glance/aov.h"
 #include "glance/error.h"
 #include "glance/fresnel.h"
 #include "glance/materials.h"
@@ -32,6 +33,17 @@ Range range_of(std::string_view key) {
     return {lo, hi};
 }
 constexpr ImGuiSliderFlags kClamp = ImGuiSliderFlags_AlwaysClamp;
+
+// A combo box of a table's rows (the AOVs, the tone maps, the background kinds), by their labels.
+bool combo(const char* name, int& index, std::size_t count, std::string_view (*label)(std::size_t)) {
+    bool changed = false;
+    if (ImGui::BeginCombo(name, std::string(label(std::size_t(index))).c_str())) {
+        for (std::size_t i = 0; i < count; ++i)
+            if (ImGui::Selectable(std::string(label(i)).c_str(), int(i) == index)) index = int(i), changed = true;
+        ImGui::EndCombo();
+    }
+    return changed;
+}
 } // namespace
 
 bool draw_panel(ViewState& state, const PanelStatus& status) {
@@ -99,9 +111,8 @@ bool draw_panel(ViewState& state, const PanelStatus& status) {
                 }
             }
         }
-        const char* outputs[] = {"shaded", "F", "|Schlick - exact|"};
         int aov = int(l.aov);
-        if (ImGui::Combo("output", &aov, outputs, 3)) {
+        if (combo("output", aov, kAovs.size(), [](std::size_t i) { return kAovs[i].label; })) {
             l.aov = Aov(aov);
             look = true;
         }
@@ -176,11 +187,10 @@ bool draw_panel(ViewState& state, const PanelStatus& status) {
         env |= ImGui::SliderFloat("rotation", &state.rotate(), -180.0f, 180.0f, "%.1f deg"); // a whole turn (any angle is taken)
         const Range exposure = range_of("exposure");
         ImGui::SliderFloat("exposure", &output.exposure, exposure.lo, exposure.hi, "%.2f stops", kClamp);
-        const char* tones[] = {"none", "Reinhard", "ACES"};
         int tone = int(output.tone_map);
-        if (ImGui::Combo("tone map", &tone, tones, 3)) output.tone_map = ToneMap(tone);
-        const char* backgrounds[] = {"environment", "colour", "transparent"};
-        if (ImGui::Combo("background", &fields.background_mode, backgrounds, 3)) {
+        if (combo("tone map", tone, tone_maps().size(), [](std::size_t i) { return tone_maps()[i].name; }))
+            output.tone_map = ToneMap(tone);
+        if (combo("background", fields.background_mode, kBackgroundKinds.size(), [](std::size_t i) { return kBackgroundKinds[i].label; })) {
             settings.film.background.kind = Background::Kind(fields.background_mode);
             look = true;
         }
