@@ -38,7 +38,7 @@ pkg_check_modules(DEFLATE REQUIRED IMPORTED_TARGET libdeflate) # PNG output (src
 
 set(GLANCE_WARNINGS -Wall -Wextra -Wpedantic -Wshadow)
 # glance never reads errno or floating-point exception flags; without these promises the
-# compiler will not vectorise sqrt or if-convert selects (include/glance/fresnel.h, glance/simd.h).
+# compiler will not vectorise sqrt or if-convert selects (include/glance/fresnel/fresnel.h, glance/fresnel/simd.h).
 add_compile_options(-fno-math-errno -fno-trapping-math)
 # One rounding per operation everywhere (no fused multiply-add on FMA targets), so every build
 # computes the same bits on every target: the scalar and SIMD forms agree, and so do two machines.
@@ -102,8 +102,8 @@ add_library(glance_objects OBJECT
   src/plot/canvas.cpp
   src/version/version.cpp
 )
-# glance/version.h, generated: the headers' version, installed with them.
-configure_file(cmake/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/include/glance/version.h @ONLY)
+# glance/core/version.h, generated: the headers' version, installed with them.
+configure_file(cmake/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/include/glance/core/version.h @ONLY)
 set_target_properties(glance_objects PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 # The library's calls to its own exported functions may be inlined: GCC otherwise keeps each call
 # through the PLT in case another library interposes the symbol (clang already assumes not).
@@ -176,7 +176,7 @@ endif()
 target_compile_options(glance_program PRIVATE ${GLANCE_WARNINGS})
 target_link_libraries(glance_program PRIVATE glance_cli)
 
-# The OpenGL backend (include/glance/gl.h, docs/GL.md): OpenGL 3.3 core through libepoxy,
+# The OpenGL backend (include/glance/gl/gl.h, docs/GL.md): OpenGL 3.3 core through libepoxy,
 # headless through EGL, with the files of shaders/ (the take-away GLSL) and shaders/gl/ (the
 # backend's stages) built in (src/gl/embed_shaders.cmake).
 pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
@@ -289,7 +289,7 @@ endif()
 install(FILES packaging/glance.bash-completion DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions
         RENAME glance)
 install(DIRECTORY include/glance DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(FILES ${CMAKE_CURRENT_BINARY_DIR}/include/glance/version.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/glance)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/include/glance/core/version.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/glance/core)
 # The GLSL mirror (docs/GLSL.md) with its generated constants.glsl; not the backend's stages (shaders/gl/).
 install(DIRECTORY shaders/ DESTINATION ${CMAKE_INSTALL_DATADIR}/glance/shaders PATTERN gl EXCLUDE)
 install(FILES ${GLANCE_GLSL_GENERATED}/constants.glsl DESTINATION ${CMAKE_INSTALL_DATADIR}/glance/shaders)

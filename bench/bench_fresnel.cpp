@@ -1,9 +1,9 @@
 // Cost per element of each Fresnel form over an array of cosines, in float, with each form's time
 // printed as a ratio to scalar Schlick measured in the same run. Each form is one template of
-// glance/fresnel.h, timed twice: on float, one cosine at a time (Schlick, Exact, ...), and on the
+// glance/fresnel/fresnel.h, timed twice: on float, one cosine at a time (Schlick, Exact, ...), and on the
 // SIMD batch glance::simd::Float<kLanes>, kLanes cosines at a time (SchlickBatch, ExactBatch, ...).
-#include <glance/fresnel.h>
-#include <glance/simd.h>
+#include <glance/fresnel/fresnel.h>
+#include <glance/fresnel/simd.h>
 
 #include "ratio_reporter.h"
 

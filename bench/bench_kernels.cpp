@@ -1,8 +1,8 @@
 // The environment and shading kernels: a bilinear lookup, the light search with SH projection
 // (an Environment's construction), and one 16×16 tile of shading. Each prints its time per
 // element and its ratio to a plain memory pass over the same data in the same run.
-#include <glance/env.h>
-#include <glance/render.h>
+#include <glance/env/env.h>
+#include <glance/render/render.h>
 
 #include "ratio_reporter.h"
 

@@ -1,8 +1,8 @@
 // Makes the large meshes of the scaling benchmark: every triangle of an OBJ split into four at
 // its edge midpoints (midpoints shared between neighbours), written as OBJ.
 //   bench_subdivide IN.obj OUT.obj [TIMES]
-#include <glance/error.h>
-#include <glance/scene.h>
+#include <glance/core/error.h>
+#include <glance/scene/scene.h>
 
 #include <algorithm>
 #include <cstdio>

@@ -11,5 +11,5 @@ foreach(h fuzz_image fuzz_obj fuzz_gltf fuzz_cli_values fuzz_encode fuzz_render_
   target_link_options(${h} PRIVATE -fsanitize=fuzzer)
 endforeach()
 # The command line's value parsers, some of them the CLI's own (split_model_list: src/cli/); the
-# render path goes through the library's options table (glance/options.h) and needs no CLI.
+# render path goes through the library's options table (glance/options/options.h) and needs no CLI.
 target_link_libraries(fuzz_cli_values PRIVATE glance_cli)

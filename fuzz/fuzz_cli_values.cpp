@@ -3,8 +3,8 @@
 // The first byte picks the parser; the rest is the text.
 #include "cli/cli.h"
 
-#include <glance/error.h>
-#include <glance/fresnel_model.h>
+#include <glance/core/error.h>
+#include <glance/fresnel/fresnel_model.h>
 
 #include <algorithm>
 #include <cmath>

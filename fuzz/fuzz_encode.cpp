@@ -13,8 +13,8 @@
 // glance::Error; any output that does not decode, or decodes to another size; a linear output
 // (.exr, .hdr, .pfm) that decodes to NaN or infinity; a PFM or EXR colour that is not the input ×
 // 2^exposure as the writers document it (NaN written as 0, ±inf and beyond as ±FLT_MAX).
-#include <glance/error.h>
-#include <glance/image.h>
+#include <glance/core/error.h>
+#include <glance/image/image.h>
 
 #include <algorithm>
 #include <cmath>

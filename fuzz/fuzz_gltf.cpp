@@ -8,9 +8,9 @@
 // Traps (crashes the fuzzer reports): any read of a file outside /m, a secret byte in an error
 // message, a loaded mesh with an index past its vertices, normals missing, uvs or colours of the
 // wrong size, a material or texture index out of range, or a kept camera Camera::validate refuses.
-#include <glance/error.h>
-#include <glance/file_access.h>
-#include <glance/scene.h>
+#include <glance/core/error.h>
+#include <glance/io/file_access.h>
+#include <glance/scene/scene.h>
 
 #include "tiny_png.h"
 

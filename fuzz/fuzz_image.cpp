@@ -1,8 +1,8 @@
 // libFuzzer harness: every image decoder glance has (Radiance .hdr, OpenEXR, PFM, PNG, JPEG),
 // chosen by the content's signature exactly as glance::load_image chooses.
 // The image limits are lowered so a hostile header cannot make the harness allocate gigabytes.
-#include <glance/error.h>
-#include <glance/image.h>
+#include <glance/core/error.h>
+#include <glance/image/image.h>
 
 #include <cstddef>
 #include <cstdint>

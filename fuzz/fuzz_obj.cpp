@@ -9,9 +9,9 @@
 // message, a mesh with an index past its vertices, normals, uvs or colours of the wrong size, a
 // material or texture index out of range, or a parse in small pieces (the path of large files on
 // all cores) that differs from the one pass: other meshes, bits or error.
-#include <glance/error.h>
-#include <glance/file_access.h>
-#include <glance/scene.h>
+#include <glance/core/error.h>
+#include <glance/io/file_access.h>
+#include <glance/scene/scene.h>
 
 #include "scene/obj.h" // detail::parse_obj_in_pieces (glance_internal)
 

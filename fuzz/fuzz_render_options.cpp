@@ -14,7 +14,7 @@
 //      ±inf and huge values reach glance::Environment as a map file's texels would
 //   19 the AOV: "fresnel", "diff" (Schlick error), anything else shaded.
 //   20 --polarizer   21 --aov (the layers, rendered by render_layers beside the beauty)
-// The values go through the options table (glance/options.h: parse_option_text, set_option and
+// The values go through the options table (glance/options/options.h: parse_option_text, set_option and
 // complete_job, then the settings' validate()), then the size is clamped to 16 × 16 and spp to 4
 // so a run is fast, glance::place_camera frames the scene, and the image is rendered (one thread)
 // and encoded as PNG with the parsed exposure and tone map.
@@ -24,12 +24,12 @@
 // outside [0, 1], an image of another size or channel count, or PNG bytes that do not decode to
 // the image's size.
 
-#include <glance/env.h>
-#include <glance/error.h>
-#include <glance/image.h>
-#include <glance/options.h>
-#include <glance/render.h>
-#include <glance/scene.h>
+#include <glance/env/env.h>
+#include <glance/core/error.h>
+#include <glance/image/image.h>
+#include <glance/options/options.h>
+#include <glance/render/render.h>
+#include <glance/scene/scene.h>
 
 #include <algorithm>
 #include <cmath>
@@ -134,7 +134,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         return std::nullopt;
     };
     // Each line is the text a user types for its option: the options table's own grammar and
-    // checks (glance/options.h) read it, as the program's flags and a job file's strings are read.
+    // checks (glance/options/options.h) read it, as the program's flags and a job file's strings are read.
     static constexpr const char* kKeys[] = {"size",      "spp",        "fov",     "camera_pos", "look_at", "up",
                                             "blend",     nullptr,      "diffuse", "specular",   "shininess", "background",
                                             "exposure",  "tonemap",    "env_rotate", nullptr,   "env_range"};

@@ -9,8 +9,8 @@
 #include "image/formats.h"
 #include "scene/texture.h"
 
-#include <glance/error.h>
-#include <glance/image.h>
+#include <glance/core/error.h>
+#include <glance/image/image.h>
 
 #include <cstddef>
 #include <cstdint>

@@ -32,5 +32,5 @@ cmake --build "$work/consumer" >/dev/null
 c++ "$src/tests/install/consumer/main.cpp" $(pkg-config --cflags --libs glance) -o "$work/consumer-pc"
 "$work/consumer-pc"
 apt-get remove -y -qq glance >/dev/null
-[ ! -e /usr/bin/glance ] && [ ! -e /usr/include/glance/render.h ] || fail "files left after apt-get remove"
+[ ! -e /usr/bin/glance ] && [ ! -e /usr/include/glance/render/render.h ] || fail "files left after apt-get remove"
 echo "check-deb: $(basename "$deb") installed, worked and was removed"

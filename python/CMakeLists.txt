@@ -15,7 +15,7 @@ set(GLANCE_PYTHON_DIR ${PROJECT_BINARY_DIR}/python/glance)
 pybind11_add_module(glance_python MODULE NO_EXTRAS src/module.cpp) # no LTO: it serialises the link
 set_target_properties(glance_python PROPERTIES OUTPUT_NAME _glance LIBRARY_OUTPUT_DIRECTORY ${GLANCE_PYTHON_DIR})
 target_compile_options(glance_python PRIVATE ${GLANCE_WARNINGS})
-# The library and its OpenGL backend only: the options table is libglance's (glance/options.h), so
+# The library and its OpenGL backend only: the options table is libglance's (glance/options/options.h), so
 # the module links neither the program's front end (CLI11) nor the viewer (GLFW, ImGui).
 target_link_libraries(glance_python PRIVATE glance glance_gl)
 foreach(f __init__.py fresnel.py __init__.pyi fresnel.pyi py.typed)

@@ -1,6 +1,6 @@
-// glance/shaders/envmap.glsl -- the lat-long environment lookup of include/glance/env.h and
+// glance/shaders/envmap.glsl -- the lat-long environment lookup of include/glance/env/env.h and
 // src/env/envmap.cpp (Environment::radiance), the turn about +Y and the nine-SH ambient
-// irradiance of include/glance/sh.h. Needs the version file and constants.glsl (SH_COEFFICIENTS)
+// irradiance of include/glance/env/sh.h. Needs the version file and constants.glsl (SH_COEFFICIENTS)
 // before it; concatenated after fresnel.glsl by convention (docs/GLSL.md).
 //
 // Convention (Blender, three.js and F3D agree): +Y is up; a direction d = (x, y, z) maps to

@@ -1,6 +1,6 @@
 // glance/shaders/example.frag -- a minimal fragment shader that shades a mesh as glance's CPU
 // renderer does (src/render/integrator.cpp: shading_normals, then shade_samples with shade() of
-// include/glance/shading.h), without shadows (light visibility 1). Concatenated after
+// include/glance/render/shading.h), without shadows (light visibility 1). Concatenated after
 // version_330.glsl (or version_300es.glsl), constants.glsl, fresnel.glsl, envmap.glsl and
 // shading.glsl.
 // Writes linear radiance: render into a float target and apply exposure and a tone map as

@@ -1,5 +1,5 @@
-// glance/shaders/fresnel.glsl -- every Fresnel form of include/glance/fresnel.h and the model
-// registry's dispatch of include/glance/fresnel_model.h, in GLSL 3.30 core (and GLSL ES 3.00).
+// glance/shaders/fresnel.glsl -- every Fresnel form of include/glance/fresnel/fresnel.h and the model
+// registry's dispatch of include/glance/fresnel/fresnel_model.h, in GLSL 3.30 core (and GLSL ES 3.00).
 // Concatenated after version_330.glsl (or version_300es.glsl) and constants.glsl (FRESNEL_MODEL_*). Same names,
 // arguments, conventions and edge cases as the C++; tests/gl checks every form against it.
 //
@@ -210,7 +210,7 @@ float f82_tint(float f0, float tint, float cos_i) {
     return select(f < 0.0, 0.0, select(f > 1.0, 1.0, f));
 }
 
-// ---- The model registry (include/glance/fresnel_model.h) ------------------------------------
+// ---- The model registry (include/glance/fresnel/fresnel_model.h) ------------------------------------
 // The ids of glance::FresnelModel, FRESNEL_MODEL_CONSTANT ... FRESNEL_MODEL_F82_TINT, are
 // int(glance::FresnelModel::X): constants.glsl, generated from the C++ at build time, defines them.
 

@@ -1,4 +1,4 @@
-// glance/shaders/shading.glsl -- the one shading definition of glance, include/glance/shading.h,
+// glance/shaders/shading.glsl -- the one shading definition of glance, include/glance/render/shading.h,
 // line for line: Olano's Fresnel environment blend at a surface point. Concatenated after
 // constants.glsl, fresnel.glsl (reflectance) and envmap.glsl (sh_irradiance, rotate_y, kPi).
 //
@@ -11,7 +11,7 @@
 // radiance a white Lambertian surface facing it reflects), E_ambient the irradiance of the map
 // without the light's region from nine spherical harmonics, and F = reflectance(fresnel, c).
 
-/// Everything shade() reads, resolved once per render (glance::resolve_shading, glance/render.h);
+/// Everything shade() reads, resolved once per render (glance::resolve_shading, glance/render/render.h);
 /// upload each field of glance::ShadingInputs as it is (docs/GLSL.md).
 struct ShadingInputs {
     vec3 kd, ks;             ///< Blinn-Phong diffuse and specular colours

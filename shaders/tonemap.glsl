@@ -3,7 +3,7 @@
 // constants.glsl (TONE_MAP_*: int(glance::ToneMap::X)).
 
 // Every operator reaches 1.0 long before 2^32, so clamping the input there changes no result and
-// keeps ACES's x^2 far inside float's range (glance/image.h's kToneMapInputMax, constants.glsl).
+// keeps ACES's x^2 far inside float's range (glance/image/image.h's kToneMapInputMax, constants.glsl).
 const float kToneMapInputMax = TONE_MAP_INPUT_MAX;
 
 /// glance::tone_map: negatives and NaN to 0; none clamps at 1; Reinhard et al. 2002, Eq. 3;

@@ -29,7 +29,7 @@ endfunction()
 glance_test(test_io io/test_file_access.cpp)
 glance_test(test_fresnel fresnel/test_fresnel.cpp fresnel/test_fresnel_range.cpp fresnel/test_fresnel_model.cpp fresnel/test_fresnel_registry.cpp
   fresnel/test_simd.cpp)
-glance_test(test_background_kinds options/test_background_kinds.cpp) # glance/render.h's kBackgroundKinds, parse_background
+glance_test(test_background_kinds options/test_background_kinds.cpp) # glance/render/render.h's kBackgroundKinds, parse_background
 glance_test(test_image LINK glance_internal image/test_image.cpp image/test_exr_metadata.cpp image/test_finite_image.cpp image/test_writer.cpp image/test_allocation.cpp
   image/test_png_writer.cpp image/test_tone_map_table.cpp)
 pkg_check_modules(ZLIB REQUIRED IMPORTED_TARGET zlib)
@@ -45,7 +45,7 @@ target_link_libraries(test_texture_budget PRIVATE PkgConfig::ZLIB)
 glance_test(test_render render/test_render.cpp render/test_analytic_sphere.cpp render/test_polarizer.cpp
             render/test_layers.cpp)
 glance_test(test_surface render/test_surface_materials.cpp)
-# The options table (glance/options.h): defaults, ranges and fields against the library's checks.
+# The options table (glance/options/options.h): defaults, ranges and fields against the library's checks.
 glance_test(test_options options/test_options.cpp)
 glance_test(test_cli LINK glance_cli cli/test_parse.cpp cli/test_bad_input.cpp cli/test_interrupt.cpp
   cli/test_fresnel_command.cpp cli/test_compare_plot.cpp cli/test_finite.cpp cli/test_aov.cpp cli/test_camera_choice.cpp

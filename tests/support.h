@@ -1,7 +1,7 @@
 // Helpers shared by the tests: scratch folders, files, and running the glance program.
 #pragma once
 
-#include <glance/error.h>
+#include <glance/core/error.h>
 
 #include <gtest/gtest.h>
 

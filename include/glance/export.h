@@ -1,9 +1,5 @@
-// glance/export.h — GLANCE_API marks what libglance exports; everything else is hidden
-// (the library is built with -fvisibility=hidden, so `nm -D --defined-only` lists the API only).
+// glance/export.h moved to glance/core/export.h in glance 0.3 (the headers by module); this
+// forwarding header is kept for one release and goes in 0.4.
 #pragma once
 
-#if defined(GLANCE_STATIC) || !defined(__GNUC__)
-#define GLANCE_API
-#else
-#define GLANCE_API __attribute__((visibility("default")))
-#endif
+#include "glance/core/export.h"

@@ -7,7 +7,7 @@
     glance.write_image("teapot.png", img)
 
 docs/PYTHON.md has the whole tour. Everything is the C++ library's own code (libglance): the
-Fresnel forms of glance/fresnel.h vectorised over numpy arrays, the environment, the scene and
+Fresnel forms of glance/fresnel/fresnel.h vectorised over numpy arrays, the environment, the scene and
 the renderer, with the command line's options, defaults and checks.
 
 The module's rules (docs/PYTHON.md, "Rules"):

@@ -1,4 +1,4 @@
-"""Every Fresnel form of glance/fresnel.h, vectorised over numpy arrays.
+"""Every Fresnel form of glance/fresnel/fresnel.h, vectorised over numpy arrays.
 
 Names and argument order are fresnel.h's. cos_i is N.V (negative: arrival from the other side,
 eta inverted, as pbrt-v4's FrDielectric); eta is n2/n1. Arguments broadcast against each other;

@@ -5,27 +5,27 @@
 // empty) with numpy's broadcasting, once for float64 and once for float32 (a float32 input gives
 // float32 out, anything else float64), and reads it where it lies: an input is never expanded to
 // the broadcast shape, only the result has that shape. Every argument is checked against the
-// registry's range (glance/fresnel.h, as `glance fresnel` checks its options): a value outside
+// registry's range (glance/fresnel/fresnel.h, as `glance fresnel` checks its options): a value outside
 // it, NaN included, is a ValueError naming the argument and the range, so every result is a
 // reflectance in [0, 1]. Environment, Scene and render wrap the library's objects; render's
-// keyword arguments are the rows of the library's options table (glance/options.h) that the
+// keyword arguments are the rows of the library's options table (glance/options/options.h) that the
 // Python front end takes, given as typed values (numbers, tuples, str), so their defaults, ranges,
 // messages and the docstring are the program's. glance::Error becomes ValueError (a bad
 // value) or OSError (a file), one line made printable (glance::printable) as the CLI prints it.
 // Loads and renders run on a worker thread while this one polls for Ctrl-C (KeyboardInterrupt).
 // Colour with alpha is premultiplied, in and out (render, render_layers, write_image), as the EXR.
-#include "glance/env.h"
-#include "glance/error.h"
-#include "glance/file_access.h"
-#include "glance/fresnel.h"
-#include "glance/fresnel_model.h"
-#include "glance/gl.h"
-#include "glance/image.h"
-#include "glance/materials.h"
-#include "glance/options.h"
-#include "glance/render.h"
-#include "glance/scene.h"
-#include "glance/version.h"
+#include "glance/env/env.h"
+#include "glance/core/error.h"
+#include "glance/io/file_access.h"
+#include "glance/fresnel/fresnel.h"
+#include "glance/fresnel/fresnel_model.h"
+#include "glance/gl/gl.h"
+#include "glance/image/image.h"
+#include "glance/fresnel/materials.h"
+#include "glance/options/options.h"
+#include "glance/render/render.h"
+#include "glance/scene/scene.h"
+#include "glance/core/version.h"
 
 #include <pthread.h>
 
@@ -112,7 +112,7 @@ py::str text(const std::string& s) {
 // ---- paths and the files read -----------------------------------------------------------
 
 bool built_in(const std::string& name) {
-    // load_scene's and load_environment's names that are not files (glance/scene.h, glance/env.h).
+    // load_scene's and load_environment's names that are not files (glance/scene/scene.h, glance/env/env.h).
     return name == "default" || glance::is_builtin_model(name);
 }
 
@@ -833,7 +833,7 @@ std::string render_doc() {
     std::string doc =
         "render(scene, env, **options) -> float32 H x W x 3 (x 4 with background='transparent') array of linear "
         "radiance; with alpha, premultiplied (colour weighted by coverage, as the EXR and render_layers' layers).\n\n"
-        "Options, as `glance render`'s with snake_case names, the same defaults and checks (glance/options.h); a str "
+        "Options, as `glance render`'s with snake_case names, the same defaults and checks (glance/options/options.h); a str "
         "for any of them is read as the program reads its text:\n";
     for (const glance::OptionInfo& o : glance::render_options()) {
         if (!(o.fronts & glance::front::python)) continue;
@@ -898,7 +898,7 @@ glance::RenderedLayers run_render(const glance::Scene& scene, const glance::Envi
         std::thread worker([&] {
             try {
                 if (job.backend == glance::Backend::Gl) {
-                    out.beauty = glance::render_gl(scene, env, *settings); // headless EGL (glance/gl.h)
+                    out.beauty = glance::render_gl(scene, env, *settings); // headless EGL (glance/gl/gl.h)
                 } else {
                     const glance::SceneAccel accel(scene, job.settings.runtime.threads);
                     out = glance::render_layers(accel, env, *settings);
@@ -1047,7 +1047,7 @@ PYBIND11_MODULE(_glance, m) {
     m.def("_wait_for_loads", &wait_for_loads, "At exit: waits for the loads a Ctrl-C left running.");
 
     py::module_ fresnel = m.def_submodule(
-        "fresnel", "Every Fresnel form of glance/fresnel.h on numpy arrays; arguments outside the registry's ranges "
+        "fresnel", "Every Fresnel form of glance/fresnel/fresnel.h on numpy arrays; arguments outside the registry's ranges "
                    "(cos_i [-1, 1], eta [0.001, 1000], k [0, 1000], f0 [0, 0.996008], f90 and tint [0, 1], NaN "
                    "outside every range) raise ValueError naming the argument and the range.");
     def_forms<double>(fresnel, "");
@@ -1068,7 +1068,7 @@ PYBIND11_MODULE(_glance, m) {
     fresnel.attr("_materials") = materials;
 
     py::class_<glance::Environment>(m, "Environment",
-                                    "An environment map with its light and ambient SH (glance/env.h).")
+                                    "An environment map with its light and ambient SH (glance/env/env.h).")
         .def_static(
             "load",
             [](const py::object& path_obj, const std::string& range, float rotate) {
@@ -1115,7 +1115,7 @@ PYBIND11_MODULE(_glance, m) {
     static const std::string scene_load_doc =
         "Loads .obj, .gltf, .glb (a regular file: FIFOs, devices, folders and '-' are refused), or a built-in "
         "model: '" + glance::builtin_model_names("', '") + "'. Ctrl-C raises KeyboardInterrupt at once.";
-    py::class_<glance::Scene>(m, "Scene", "Triangle meshes and spheres (glance/scene.h).")
+    py::class_<glance::Scene>(m, "Scene", "Triangle meshes and spheres (glance/scene/scene.h).")
         .def_static(
             "load",
             [](const py::object& path_obj) {
@@ -1159,7 +1159,7 @@ PYBIND11_MODULE(_glance, m) {
                                          "max"_a = o.max, "choices"_a = std::vector<std::string>(o.choices.begin(), o.choices.end())));
             return rows;
         },
-        "The options table's rows render() takes (glance/options.h): key, type, default, unit, range, choices.");
+        "The options table's rows render() takes (glance/options/options.h): key, type, default, unit, range, choices.");
     static const std::string render_layers_doc =
         "render_layers(scene, env, layers, **options) -> dict of float32 H x W x C arrays: 'beauty' (as render() "
         "returns it, premultiplied) and each layer named in layers (a name or a sequence of them, as `glance render "
@@ -1174,7 +1174,7 @@ PYBIND11_MODULE(_glance, m) {
             for (const glance::ToneMapInfo& t : glance::tone_maps()) names.emplace_back(t.name);
             return names;
         },
-        "The tone maps' names (glance/image.h's tone_maps()): what write_image's tonemap takes.");
+        "The tone maps' names (glance/image/image.h's tone_maps()): what write_image's tonemap takes.");
     m.def("write_image", &write_image, "path"_a, "image"_a, "exposure"_a = 0.0f, "tonemap"_a = "aces", "comment"_a = "",
           "Writes an H x W x 3 (or x 4, premultiplied as render() returns it) array of linear radiance as .png (tone "
           "mapped, sRGB, straight alpha), .exr (premultiplied), .hdr or .pfm, atomically, as `glance render` writes "

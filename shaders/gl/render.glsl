@@ -13,7 +13,7 @@ uniform sampler2D u_env;           ///< the lat-long map, Environment::image() (
 
 // What every surface stage reads for one sample pass, uploaded once per pass: one std140 block,
 // member for member src/gl/uniform_blocks.h's FrameBlock (whose static_asserts fix the offsets),
-// tied to its binding point after linking. The plan's pinhole camera (glance/plan.h's
+// tied to its binding point after linking. The plan's pinhole camera (glance/render/plan.h's
 // PinholeCamera: origin, the frame u, v, w, tan(fov/2), width/height), the film size, this pass's
 // sample offset in the pixel and the projection jittered by it; the shadow map's light box; the
 // polarizer's angle (cos, sin) for GLANCE_POLARIZER.

@@ -2,11 +2,11 @@
 #include "cli.h"
 
 #include "commands.h"
-#include "glance/error.h"
-#include "glance/fresnel_model.h"
-#include "glance/materials.h"
-#include "glance/scene.h"
-#include "glance/version.h"
+#include "glance/core/error.h"
+#include "glance/fresnel/fresnel_model.h"
+#include "glance/fresnel/materials.h"
+#include "glance/scene/scene.h"
+#include "glance/core/version.h"
 
 #include <CLI/CLI.hpp>
 #include <fmt/core.h>

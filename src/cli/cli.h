@@ -6,8 +6,8 @@
 // library's own errors name fields, which run() reports by their flags (flags.cpp).
 #pragma once
 
-#include "glance/options.h"
-#include "glance/render.h"
+#include "glance/options/options.h"
+#include "glance/render/render.h"
 
 #include <glm/vec3.hpp>
 
@@ -18,7 +18,7 @@
 
 namespace glance::cli {
 
-// The grammar of values as text is the library's (glance/options.h); these are its names here.
+// The grammar of values as text is the library's (glance/options/options.h); these are its names here.
 using glance::parse_background;
 using glance::parse_env_range;
 using glance::parse_int;

@@ -2,13 +2,13 @@
 #pragma once
 
 #include "cli.h"
-#include "glance/error.h"
-#include "glance/fresnel_model.h"
-#include "glance/env.h"
-#include "glance/image.h"
-#include "glance/options.h"
-#include "glance/render.h"
-#include "glance/scene.h"
+#include "glance/core/error.h"
+#include "glance/fresnel/fresnel_model.h"
+#include "glance/env/env.h"
+#include "glance/image/image.h"
+#include "glance/options/options.h"
+#include "glance/render/render.h"
+#include "glance/scene/scene.h"
 
 #include <CLI/CLI.hpp>
 #include <fmt/core.h>
@@ -30,7 +30,7 @@ enum class Command { Render, Compare, View, Fresnel, Plot, Info };
 std::string message_for(Command command, const Error& e);
 
 /// The options of render, compare or view as CLI11 fills them: the text (or flag) of each row of
-/// the options table (glance/options.h) that the command takes, parsed by parse_render_args.
+/// the options table (glance/options/options.h) that the command takes, parsed by parse_render_args.
 struct RenderArgs {
     unsigned front = front::render;
     std::vector<const OptionInfo*> options;
@@ -114,7 +114,7 @@ struct PlotArgs {
 };
 int do_plot(const PlotArgs& args);
 
-/// The Fresnel parameters' ranges of glance/fresnel.h as help texts write them: "[0.001, 1000]".
+/// The Fresnel parameters' ranges of glance/fresnel/fresnel.h as help texts write them: "[0.001, 1000]".
 std::string eta_range();
 std::string f0_range();
 std::string k_range();

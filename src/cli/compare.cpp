@@ -2,10 +2,10 @@
 #include "commands.h"
 #include "inputs.h"
 
-#include "glance/aov.h"
-#include "glance/canvas.h"
-#include "glance/error.h"
-#include "glance/note_panels.h"
+#include "glance/render/aov.h"
+#include "glance/plot/canvas.h"
+#include "glance/core/error.h"
+#include "glance/render/note_panels.h"
 
 #include <fmt/core.h>
 #include <glm/glm.hpp>
@@ -26,7 +26,7 @@ struct Panel {
     std::optional<float> polarizer = std::nullopt;
 };
 
-// The output variables (glance/aov.h) a panel can show, of Schlick's F, by the words --panels takes
+// The output variables (glance/render/aov.h) a panel can show, of Schlick's F, by the words --panels takes
 // for them (the CLI's own, older than the table's names).
 struct AovPanel {
     std::string_view word;
@@ -61,7 +61,7 @@ const AovPanel* aov_panel(std::string_view word) {
     return nullptr;
 }
 
-// The note's four panels (glance/note_panels.h), then the extras: any Fresnel model of the registry, an
+// The note's four panels (glance/render/note_panels.h), then the extras: any Fresnel model of the registry, an
 // output variable of Schlick's F (kAovPanels) or a polarizer.
 std::vector<Panel> panels_for(const std::string& extra, const Material& m, bool extra_only) {
     const FresnelChoice schlick{FresnelModel::Schlick};

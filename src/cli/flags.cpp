@@ -1,9 +1,9 @@
 // The library names the fields of its structs ("ior", "size", "fresnel"); the user knows them as
-// flags. render, compare and view spell the options table's rows (glance/options.h); fresnel and
+// flags. render, compare and view spell the options table's rows (glance/options/options.h); fresnel and
 // plot, the program's own commands, map their few fields here.
 #include "commands.h"
 
-#include "glance/fresnel.h"
+#include "glance/fresnel/fresnel.h"
 
 #include <fmt/core.h>
 
@@ -19,7 +19,7 @@ struct FieldFlag {
 };
 
 // fresnel and plot, commands of the program alone: their fields and flags. (render, compare and
-// view spell the options table's keys: glance/options.h.)
+// view spell the options table's keys: glance/options/options.h.)
 constexpr std::array kFresnelFlags = {
     FieldFlag{"fresnel", "--model"}, FieldFlag{"ior", "--ior"},           FieldFlag{"f0", "--f0"},
     FieldFlag{"f90", "--f90"},       FieldFlag{"conductor eta", "--ior"}, FieldFlag{"conductor k", "--k"},

@@ -1,11 +1,11 @@
 // glance fresnel: reflectance against the angle of incidence, and Schlick's error per material.
 #include "commands.h"
 
-#include "glance/angles.h"
-#include "glance/error.h"
-#include "glance/fresnel.h"
-#include "glance/fresnel_model.h"
-#include "glance/materials.h"
+#include "glance/core/angles.h"
+#include "glance/core/error.h"
+#include "glance/fresnel/fresnel.h"
+#include "glance/fresnel/fresnel_model.h"
+#include "glance/fresnel/materials.h"
 
 #include <fmt/core.h>
 

@@ -2,8 +2,8 @@
 // the commands share.
 #include "commands.h"
 
-#include "glance/error.h"
-#include "glance/scene.h"
+#include "glance/core/error.h"
+#include "glance/scene/scene.h"
 
 #include <fmt/core.h>
 #include <glm/glm.hpp>

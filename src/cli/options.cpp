@@ -1,9 +1,9 @@
 // The options of render, compare and view as flags: made from the library's options table
-// (glance/options.h), one CLI11 option per row the command takes; and the checks of the files a
+// (glance/options/options.h), one CLI11 option per row the command takes; and the checks of the files a
 // command writes.
 #include "commands.h"
 
-#include "glance/error.h"
+#include "glance/core/error.h"
 
 #include <fmt/core.h>
 

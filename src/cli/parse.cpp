@@ -1,6 +1,6 @@
 #include "cli.h"
 
-#include "glance/error.h"
+#include "glance/core/error.h"
 
 #include <cctype>
 #include <string>

@@ -3,11 +3,11 @@
 // One drawing, rendered as SVG (text kept as text) or rasterised to PNG.
 #include "commands.h"
 
-#include "glance/canvas.h"
-#include "glance/error.h"
-#include "glance/fresnel.h"
-#include "glance/fresnel_model.h"
-#include "glance/materials.h"
+#include "glance/plot/canvas.h"
+#include "glance/core/error.h"
+#include "glance/fresnel/fresnel.h"
+#include "glance/fresnel/fresnel_model.h"
+#include "glance/fresnel/materials.h"
 
 #include <fmt/core.h>
 #include <glm/glm.hpp>
@@ -34,7 +34,7 @@ glm::vec3 palette(int i) {
 }
 
 // One interface to plot: a real index, or one channel of a conductor. Its curves come from the
-// model registry (glance/fresnel_model.h), in double precision.
+// model registry (glance/fresnel/fresnel_model.h), in double precision.
 struct Curve {
     std::string name;
     glm::vec3 colour;

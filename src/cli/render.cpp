@@ -2,8 +2,8 @@
 #include "commands.h"
 #include "inputs.h"
 
-#include "glance/error.h"
-#include "glance/gl.h"
+#include "glance/core/error.h"
+#include "glance/gl/gl.h"
 
 #include <fmt/core.h>
 

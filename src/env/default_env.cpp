@@ -6,8 +6,8 @@
 // the default camera, with radiance 3·10^4, i.e. 10^5 × the horizon sky. Its irradiance,
 // 3·10^4 · π (0.5°)² ≈ 7.2, is about ten times the sky's, as on a clear day. Texels on the
 // sun's edge are supersampled 4 × 4 so the disk is antialiased.
-#include "glance/angles.h"
-#include "glance/env.h"
+#include "glance/core/angles.h"
+#include "glance/env/env.h"
 #include "rows.h"
 
 #include <glm/glm.hpp>

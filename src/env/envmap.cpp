@@ -1,9 +1,9 @@
-#include "glance/angles.h"
-#include "glance/env.h"
+#include "glance/core/angles.h"
+#include "glance/env/env.h"
 
-#include "glance/error.h"
-#include "glance/fresnel.h"
-#include "glance/simd.h"
+#include "glance/core/error.h"
+#include "glance/fresnel/fresnel.h"
+#include "glance/fresnel/simd.h"
 #include "light_search.h"
 
 #include <glm/glm.hpp>

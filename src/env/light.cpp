@@ -12,7 +12,7 @@
 //     10° of the peak (a light, not a bright half of the sky).
 //  5. Direction = normalize(Σ_region ω Y d); irradiance E = Σ_region ω RGB (at normal incidence,
 //     the whole region treated as one distant light); solid angle = Σ_region ω.
-#include "glance/angles.h"
+#include "glance/core/angles.h"
 #include "light_search.h"
 #include "rows.h"
 

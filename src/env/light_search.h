@@ -1,7 +1,7 @@
 // Internal to the env module: the search for the light, and the statistics of a map.
 #pragma once
 
-#include "glance/env.h"
+#include "glance/env/env.h"
 
 #include <cstdint>
 #include <vector>

@@ -1,4 +1,4 @@
-#include "glance/env.h"
+#include "glance/env/env.h"
 
 #include "light_search.h"
 #include "rows.h"

@@ -1,7 +1,7 @@
-// The registry of Fresnel models (glance/fresnel_model.h, kFresnelModels): its grammar, checks and help texts.
-#include "glance/fresnel_model.h"
+// The registry of Fresnel models (glance/fresnel/fresnel_model.h, kFresnelModels): its grammar, checks and help texts.
+#include "glance/fresnel/fresnel_model.h"
 
-#include "glance/error.h"
+#include "glance/core/error.h"
 
 #include <algorithm>
 #include <charconv>

@@ -1,9 +1,9 @@
 // The named materials. Dielectric indices are at about 589 nm (sodium D); conductor indices
 // (n + ik) at 650, 550 and 450 nm, used as the R, G and B channels.
-#include "glance/materials.h"
+#include "glance/fresnel/materials.h"
 
-#include "glance/error.h"
-#include "glance/fresnel.h"
+#include "glance/core/error.h"
+#include "glance/fresnel/fresnel.h"
 
 #include <algorithm>
 #include <array>
@@ -39,7 +39,7 @@ constexpr std::array kMaterials = {
     OpticalMaterial{"aluminium", true, 0.0f, {1.475f, 0.959f, 0.618f}, {7.794f, 6.687f, 5.469f}, "pbrt-v4 spectrum.cpp Al_eta/Al_k at 650/550/450 nm"},
 };
 
-// Every entry lies in the parameter ranges of glance/fresnel.h, so a named material never needs
+// Every entry lies in the parameter ranges of glance/fresnel/fresnel.h, so a named material never needs
 // the checks that user-given indices get.
 constexpr bool in_fresnel_range(const OpticalMaterial& m) {
     const auto eta_ok = [](double v) { return v >= fresnel::kMinEta && v <= fresnel::kMaxEta; };

@@ -1,7 +1,7 @@
 // The checked allocations of allocation.h.
 #include "gl/allocation.h"
 
-#include "glance/error.h"
+#include "glance/core/error.h"
 
 #include <cstdio>
 

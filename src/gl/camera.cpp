@@ -1,7 +1,7 @@
 // The jittered projection and the light's box of camera.h.
 #include "gl/camera.h"
 
-#include "glance/angles.h"
+#include "glance/core/angles.h"
 #include "gl/limits.h"
 
 #include <algorithm>

@@ -1,11 +1,11 @@
 // Internal to glance_gl: where the backend's passes look from. The plan's pinhole camera
-// (glance/plan.h) as a jittered projection, and the orthographic box toward the light the shadow
+// (glance/render/plan.h) as a jittered projection, and the orthographic box toward the light the shadow
 // map is drawn in. The passes' sample offsets are the plan's shared_pattern.
 #pragma once
 
-#include "glance/plan.h"
-#include "glance/render.h"
-#include "glance/scene.h"
+#include "glance/render/plan.h"
+#include "glance/render/render.h"
+#include "glance/scene/scene.h"
 
 #include <glm/glm.hpp>
 

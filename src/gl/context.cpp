@@ -1,7 +1,7 @@
 // The headless EGL context of context.h.
 #include "gl/context.h"
 
-#include "glance/error.h"
+#include "glance/core/error.h"
 
 #include <epoxy/gl.h>
 

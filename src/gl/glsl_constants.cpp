@@ -6,11 +6,11 @@
 //   glance_glsl_constants backend  > shaders/gl/constants.glsl  (the OpenGL backend's stages)
 // A name below is the GLSL's; its value is always the C++'s. A switch without a default names
 // every enumerator, so a new one fails the build (-Wswitch under -Werror) until it has a name.
-#include "glance/aov.h"
-#include "glance/fresnel_model.h"
-#include "glance/image.h"
-#include "glance/render.h"
-#include "glance/shading.h"
+#include "glance/render/aov.h"
+#include "glance/fresnel/fresnel_model.h"
+#include "glance/image/image.h"
+#include "glance/render/render.h"
+#include "glance/render/shading.h"
 #include "gl/limits.h"
 
 #include <cctype>

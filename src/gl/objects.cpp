@@ -1,7 +1,7 @@
 // The OpenGL objects of objects.h.
 #include "gl/objects.h"
 
-#include "glance/error.h"
+#include "glance/core/error.h"
 #include "gl/shaders.h"
 #include "gl/uniform_blocks.h"
 

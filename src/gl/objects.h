@@ -3,9 +3,9 @@
 // a current OpenGL 3.3 core context.
 #pragma once
 
-#include "glance/fresnel_model.h"
-#include "glance/scene.h"
-#include "glance/shading.h"
+#include "glance/fresnel/fresnel_model.h"
+#include "glance/scene/scene.h"
+#include "glance/render/shading.h"
 
 #include <epoxy/gl.h>
 #include <glm/glm.hpp>

@@ -4,9 +4,9 @@
 // bindings, blending, depth) and leaves framebuffer 0 bound.
 #pragma once
 
-#include "glance/image.h"
-#include "glance/render.h"
-#include "glance/surface.h"
+#include "glance/image/image.h"
+#include "glance/render/render.h"
+#include "glance/render/surface.h"
 #include "gl/camera.h"
 #include "gl/programs.h"
 #include "gl/scene.h"

@@ -3,8 +3,8 @@
 // "#define" lines: one program per combination, compiled when first drawn and kept.
 #pragma once
 
-#include "glance/render.h"
-#include "glance/shading.h"
+#include "glance/render/render.h"
+#include "glance/render/shading.h"
 #include "gl/objects.h"
 
 #include <map>

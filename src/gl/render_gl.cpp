@@ -1,8 +1,8 @@
 // render_gl(): glance's render with OpenGL 3.3 core, headless through EGL (docs/GL.md): a
 // GlRenderer in a context of its own, one sample pass per --spp, read back and resolved.
-#include "glance/gl.h"
+#include "glance/gl/gl.h"
 
-#include "glance/error.h"
+#include "glance/core/error.h"
 #include "gl/context.h"
 
 #include <epoxy/gl.h>

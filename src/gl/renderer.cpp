@@ -1,14 +1,14 @@
-// glance::GlRenderer (glance/gl.h, docs/GL.md): the OpenGL backend's passes in a context the
+// glance::GlRenderer (glance/gl/gl.h, docs/GL.md): the OpenGL backend's passes in a context the
 // caller owns. Each call checks everything and makes what it needs aside (scene.h, targets.h,
 // programs.h), then commits and draws (passes.h). What each pass reads is the render plan the CPU
-// renderer reads too (glance/plan.h: the camera, the shading inputs, the file materials, the
+// renderer reads too (glance/render/plan.h: the camera, the shading inputs, the file materials, the
 // output variable's forms, the polarizer, the sample pattern), with the map and the meshes as the
 // CPU has them (Environment::image, Scene); the shaders are those of shaders/ and shaders/gl/.
-#include "glance/gl.h"
+#include "glance/gl/gl.h"
 
-#include "glance/error.h"
-#include "glance/plan.h"
-#include "glance/surface.h"
+#include "glance/core/error.h"
+#include "glance/render/plan.h"
+#include "glance/render/surface.h"
 #include "gl/allocation.h"
 #include "gl/camera.h"
 #include "gl/context.h"

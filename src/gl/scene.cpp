@@ -1,8 +1,8 @@
 // The uploads of scene.h.
 #include "gl/scene.h"
 
-#include "glance/error.h"
-#include "glance/surface.h"
+#include "glance/core/error.h"
+#include "glance/render/surface.h"
 #include "gl/allocation.h"
 #include "gl/limits.h"
 

@@ -3,8 +3,8 @@
 // spheres, and the environment map's texture.
 #pragma once
 
-#include "glance/image.h"
-#include "glance/scene.h"
+#include "glance/image/image.h"
+#include "glance/scene/scene.h"
 #include "gl/objects.h"
 
 #include <memory>

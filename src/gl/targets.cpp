@@ -1,7 +1,7 @@
 // The render targets of targets.h.
 #include "gl/targets.h"
 
-#include "glance/error.h"
+#include "glance/core/error.h"
 #include "gl/allocation.h"
 #include "gl/limits.h"
 

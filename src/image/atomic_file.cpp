@@ -18,7 +18,7 @@
 // with the signal's default action.
 #include "formats.h"
 
-#include "glance/error.h"
+#include "glance/core/error.h"
 
 #include <algorithm>
 #include <atomic>

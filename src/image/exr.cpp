@@ -2,7 +2,7 @@
 // DWAA/DWAB included, which the shared maps use).
 #include "formats.h"
 
-#include "glance/error.h"
+#include "glance/core/error.h"
 
 #include <OpenEXR/ImfChannelList.h>
 #include <OpenEXR/ImfFrameBuffer.h>

@@ -1,7 +1,7 @@
 // Internal to the image module: one reader and writer per file format.
 #pragma once
 
-#include "glance/image.h"
+#include "glance/image/image.h"
 
 #include <span>
 #include <string>

@@ -1,8 +1,8 @@
-#include "glance/image.h"
+#include "glance/image/image.h"
 
 #include "formats.h"
-#include "glance/error.h"
-#include "glance/file_access.h"
+#include "glance/core/error.h"
+#include "glance/io/file_access.h"
 #include "io/memory.h"
 
 #include <stb_image_write.h>

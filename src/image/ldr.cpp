@@ -8,7 +8,7 @@
 // (TJFLAG_STOPONWARNING), not an image padded with grey.
 #include "formats.h"
 
-#include "glance/error.h"
+#include "glance/core/error.h"
 
 #include <png.h>
 #include <turbojpeg.h>

@@ -3,7 +3,7 @@
 // little-endian), each on its own line; then 32-bit floats, rows from bottom to top.
 #include "formats.h"
 
-#include "glance/error.h"
+#include "glance/core/error.h"
 
 #include <algorithm>
 #include <bit>

@@ -10,7 +10,7 @@
 // back in the tests (CRCs and the zlib checksum included), and fuzz_encode encodes random images.
 #include "formats.h"
 
-#include "glance/error.h"
+#include "glance/core/error.h"
 
 #include <libdeflate.h>
 

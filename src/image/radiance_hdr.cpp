@@ -7,7 +7,7 @@
 // line "-Y H +X W", then H scanlines, each flat RGBE or "new" run-length encoded per channel.
 #include "formats.h"
 
-#include "glance/error.h"
+#include "glance/core/error.h"
 
 #include <stb_image_write.h>
 

@@ -1,5 +1,5 @@
-#include "glance/error.h"
-#include "glance/image.h"
+#include "glance/core/error.h"
+#include "glance/image/image.h"
 
 #include <algorithm>
 #include <array>
@@ -16,7 +16,7 @@ float linear_to_srgb(float v) {
     return v <= 0.0031308f ? 12.92f * v : 1.055f * std::pow(v, 1.0f / 2.4f) - 0.055f;
 }
 
-// Every operator reaches 1.0f long before kToneMapInputMax = 2^32 (glance/image.h; none at 1,
+// Every operator reaches 1.0f long before kToneMapInputMax = 2^32 (glance/image/image.h; none at 1,
 // ACES at about 12, Reinhard at about 2^25), so clamping the input there changes no result, keeps
 // ACES's x² far inside float's range and gives +inf its limit, 1, instead of inf/inf = NaN. The
 // result is in [0, 1] for every input.

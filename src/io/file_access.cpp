@@ -1,7 +1,7 @@
-// The file-access policy of glance/file_access.h, on POSIX.
-#include "glance/file_access.h"
+// The file-access policy of glance/io/file_access.h, on POSIX.
+#include "glance/io/file_access.h"
 
-#include "glance/error.h"
+#include "glance/core/error.h"
 
 #include <fcntl.h>
 #include <poll.h>

@@ -1,5 +1,5 @@
 // printable(): text from files and the command line made safe to show on a terminal.
-#include "glance/error.h"
+#include "glance/core/error.h"
 
 #include <cstdint>
 #include <cstdio>

@@ -1,8 +1,8 @@
 // Which camera a render sees through: a model file's own, or glance's framing, and the user's
-// placement on top (glance/options.h place_camera).
-#include "glance/options.h"
+// placement on top (glance/options/options.h place_camera).
+#include "glance/options/options.h"
 
-#include "glance/error.h"
+#include "glance/core/error.h"
 
 #include <fmt/core.h>
 

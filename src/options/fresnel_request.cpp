@@ -1,11 +1,11 @@
-// glance fresnel's surface and model, from its options (glance/options.h fresnel_surface): the
+// glance fresnel's surface and model, from its options (glance/options/options.h fresnel_surface): the
 // rules the program's fresnel command and the Python module's glance.fresnel.reflectance share.
-#include "glance/options.h"
+#include "glance/options/options.h"
 
-#include "glance/error.h"
-#include "glance/fresnel.h"
-#include "glance/fresnel_model.h"
-#include "glance/materials.h"
+#include "glance/core/error.h"
+#include "glance/fresnel/fresnel.h"
+#include "glance/fresnel/fresnel_model.h"
+#include "glance/fresnel/materials.h"
 
 #include <fmt/core.h>
 

@@ -1,13 +1,13 @@
-// The options table of render, compare, view, the Python module and job files (glance/options.h),
+// The options table of render, compare, view, the Python module and job files (glance/options/options.h),
 // and what a value of each does to a RenderJob.
-#include "glance/options.h"
+#include "glance/options/options.h"
 
-#include "glance/error.h"
-#include "glance/fresnel.h"
-#include "glance/fresnel_model.h"
-#include "glance/image.h"
-#include "glance/materials.h"
-#include "glance/scene.h"
+#include "glance/core/error.h"
+#include "glance/fresnel/fresnel.h"
+#include "glance/fresnel/fresnel_model.h"
+#include "glance/image/image.h"
+#include "glance/fresnel/materials.h"
+#include "glance/scene/scene.h"
 
 #include <fmt/core.h>
 

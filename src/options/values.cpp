@@ -1,9 +1,9 @@
 // The grammar of option values as text (the program's flags, a job file's strings): numbers,
 // x,y,z, WxH, lists, the background and the map's range. Every error names the field and
 // quotes the text, cut short (glance::cut).
-#include "glance/options.h"
+#include "glance/options/options.h"
 
-#include "glance/error.h"
+#include "glance/core/error.h"
 
 #include <fmt/core.h>
 

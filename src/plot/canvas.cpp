@@ -1,6 +1,6 @@
-#include "glance/canvas.h"
+#include "glance/plot/canvas.h"
 
-#include "glance/error.h"
+#include "glance/core/error.h"
 #include "glyphs.h"
 #include "image/formats.h" // detail::encode_png
 

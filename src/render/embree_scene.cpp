@@ -1,6 +1,6 @@
 #include "embree_scene.h"
 
-#include "glance/error.h"
+#include "glance/core/error.h"
 
 #include <tbb/task_arena.h>
 

@@ -2,7 +2,7 @@
 // render() uses (coherent streams of primary rays and of shadow rays).
 #pragma once
 
-#include "glance/render.h"
+#include "glance/render/render.h"
 
 #include <embree3/rtcore.h>
 

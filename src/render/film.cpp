@@ -2,7 +2,7 @@
 // step of a render, each pixel's samples averaged into the images (tile.h).
 #include "tile.h"
 
-#include "glance/error.h"
+#include "glance/core/error.h"
 
 #include <fmt/core.h>
 

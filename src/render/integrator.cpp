@@ -1,12 +1,12 @@
-// render(): the settings checked once, the plan resolved once (glance/plan.h), then per 16 × 16
+// render(): the settings checked once, the plan resolved once (glance/render/plan.h), then per 16 × 16
 // tile the named steps camera_rays → trace → shading_normals → shadow_visibility →
 // shade_samples → resolve (film.cpp).
-#include "glance/plan.h"
-#include "glance/render.h"
-#include "glance/surface.h"
+#include "glance/render/plan.h"
+#include "glance/render/render.h"
+#include "glance/render/surface.h"
 
 #include "embree_scene.h"
-#include "glance/error.h"
+#include "glance/core/error.h"
 #include "tile.h"
 
 #include <glm/glm.hpp>

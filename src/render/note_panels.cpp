@@ -1,7 +1,7 @@
-// The note's four panels (glance/note_panels.h).
-#include "glance/note_panels.h"
+// The note's four panels (glance/render/note_panels.h).
+#include "glance/render/note_panels.h"
 
-#include "glance/fresnel.h"
+#include "glance/fresnel/fresnel.h"
 
 #include <fmt/core.h>
 

@@ -1,8 +1,8 @@
-// A render resolved once (glance/plan.h): the pinhole camera, the polarizer, the look's shading
+// A render resolved once (glance/render/plan.h): the pinhole camera, the polarizer, the look's shading
 // inputs under the map, the output variable's forms and the file materials against the look.
-#include "glance/plan.h"
+#include "glance/render/plan.h"
 
-#include "glance/angles.h"
+#include "glance/core/angles.h"
 
 #include <glm/glm.hpp>
 

@@ -1,6 +1,6 @@
-// Where in a pixel each sample lies (glance/plan.h): deterministic per pixel, so an image does
+// Where in a pixel each sample lies (glance/render/plan.h): deterministic per pixel, so an image does
 // not depend on the thread count or the tile order.
-#include "glance/plan.h"
+#include "glance/render/plan.h"
 
 #include <cmath>
 #include <utility>

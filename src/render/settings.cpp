@@ -1,10 +1,10 @@
 // The render's settings: a material's interface, the checks of validate() and ValidSettings,
-// which keeps the look's Fresnel parameters its checks resolved (glance/render.h).
-#include "glance/render.h"
+// which keeps the look's Fresnel parameters its checks resolved (glance/render/render.h).
+#include "glance/render/render.h"
 
-#include "glance/error.h"
-#include "glance/fresnel.h"
-#include "glance/materials.h"
+#include "glance/core/error.h"
+#include "glance/fresnel/fresnel.h"
+#include "glance/fresnel/materials.h"
 #include "io/memory.h"
 
 #include <fmt/core.h>

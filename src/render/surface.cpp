@@ -7,10 +7,10 @@
 //         ks = min(1, F0 (s + 8)/8), the peak of the normalised Blinn-Phong lobe (Akenine-Möller
 //         et al., Real-Time Rendering, 4th ed., §9.8).
 //   Both  opacity (d; base alpha) multiplies coverage only: glance traces no refraction.
-#include "glance/surface.h"
+#include "glance/render/surface.h"
 
-#include "glance/error.h"
-#include "glance/fresnel.h"
+#include "glance/core/error.h"
+#include "glance/fresnel/fresnel.h"
 
 #include <fmt/core.h>
 #include <glm/common.hpp>

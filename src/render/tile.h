@@ -3,9 +3,9 @@
 #pragma once
 
 #include "embree_scene.h"
-#include "glance/env.h"
-#include "glance/image.h"
-#include "glance/render.h"
+#include "glance/env/env.h"
+#include "glance/image/image.h"
+#include "glance/render/render.h"
 
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>

@@ -1,13 +1,13 @@
 // Built-in models, generated in code: the exact sphere, a torus and a teapot, and the table of
-// their names (builtin_models(), glance/scene.h).
+// their names (builtin_models(), glance/scene/scene.h).
 //
 // The teapot follows the silhouette of Newell's Utah teapot (1975): a body of revolution with a
 // bulging lip and a knobbed lid, a spout and a handle swept as tubes. It is built from cubic
 // Bézier profiles, not from Newell's 32 patches, so it is watertight where it shows and needs no
 // data table; the spout's and handle's roots are buried inside the body.
-#include "glance/angles.h"
-#include "glance/error.h"
-#include "glance/scene.h"
+#include "glance/core/angles.h"
+#include "glance/core/error.h"
+#include "glance/scene/scene.h"
 
 #include <glm/glm.hpp>
 

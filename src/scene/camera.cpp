@@ -1,6 +1,6 @@
-#include "glance/angles.h"
-#include "glance/error.h"
-#include "glance/scene.h"
+#include "glance/core/angles.h"
+#include "glance/core/error.h"
+#include "glance/scene/scene.h"
 
 #include <fmt/core.h>
 #include <glm/glm.hpp>

@@ -11,13 +11,13 @@
 // [0, 2^53]), refuses required extensions it does not implement, and computes how many nodes
 // and triangles the node graph expands to, refusing it past the limits before anything is
 // expanded. tinygltf reaches files only through callbacks that apply glance's file-access
-// policy (glance/file_access.h) with each buffer's declared byteLength, and decodes no image;
+// policy (glance/io/file_access.h) with each buffer's declared byteLength, and decodes no image;
 // glance reads image files through the same policy.
-#include "glance/angles.h"
-#include "glance/error.h"
-#include "glance/file_access.h"
-#include "glance/scene.h"
-#include "glance/fresnel.h"
+#include "glance/core/angles.h"
+#include "glance/core/error.h"
+#include "glance/io/file_access.h"
+#include "glance/scene/scene.h"
+#include "glance/fresnel/fresnel.h"
 #include "io/checked.h"
 #include "scene/texture.h"
 

@@ -1,8 +1,8 @@
-#include "glance/scene.h"
+#include "glance/scene/scene.h"
 
-#include "glance/error.h"
-#include "glance/file_access.h"
-#include "glance/image.h"
+#include "glance/core/error.h"
+#include "glance/io/file_access.h"
+#include "glance/image/image.h"
 #include "io/memory.h"
 #include "scene/texture.h"
 

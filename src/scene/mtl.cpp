@@ -13,8 +13,8 @@
 // never opened.
 #include "scene/mtl.h"
 
-#include "glance/error.h"
-#include "glance/fresnel.h"
+#include "glance/core/error.h"
+#include "glance/fresnel/fresnel.h"
 #include "scene/quote.h"
 
 #include <charconv>

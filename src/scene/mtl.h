@@ -2,7 +2,7 @@
 // with mtllib (mtl.cpp; the OBJ side reads them in obj_parser.cpp and uses them in obj_build.cpp).
 #pragma once
 
-#include "glance/scene.h"
+#include "glance/scene/scene.h"
 
 #include <cstddef>
 #include <string>

@@ -1,4 +1,4 @@
-// Wavefront OBJ, glance's own reader: the entry points of glance/scene.h (load_obj, parse_obj)
+// Wavefront OBJ, glance's own reader: the entry points of glance/scene/scene.h (load_obj, parse_obj)
 // over its two passes. Pass 1 parses the text (obj_parser.cpp: every number through
 // std::from_chars, refused as "<file>:<line>: <problem>"), on all cores when it is large
 // (obj_pieces.cpp); pass 2 builds the meshes (obj_build.cpp), welding corners and cutting
@@ -9,8 +9,8 @@
 // usemtl names nothing and the meshes take the render's own look. A model without a folder (from
 // memory or standard input) may not name an mtllib. Only the materials of drawn faces are kept,
 // in the order of first use, and only their map_Kd textures are read (once per file).
-#include "glance/file_access.h"
-#include "glance/scene.h"
+#include "glance/io/file_access.h"
+#include "glance/scene/scene.h"
 #include "scene/obj.h"
 #include "scene/obj_build.h"
 #include "scene/obj_parser.h"

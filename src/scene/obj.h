@@ -2,7 +2,7 @@
 // and the fuzz harness (they link glance_internal to reach it).
 #pragma once
 
-#include "glance/scene.h"
+#include "glance/scene/scene.h"
 
 #include <cstddef>
 #include <string>

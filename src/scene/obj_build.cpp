@@ -4,7 +4,7 @@
 // and the materials the drawn shapes use, with their map_Kd textures (docs/MATERIALS.md).
 #include "scene/obj_build.h"
 
-#include "glance/error.h"
+#include "glance/core/error.h"
 #include "scene/polygon.h"
 #include "scene/texture.h"
 

@@ -2,8 +2,8 @@
 // meshes and the materials and textures they use (obj_build.cpp).
 #pragma once
 
-#include "glance/file_access.h"
-#include "glance/scene.h"
+#include "glance/io/file_access.h"
+#include "glance/scene/scene.h"
 #include "scene/obj_parser.h"
 
 #include <string>

@@ -2,12 +2,12 @@
 // std::from_chars, so a number parses completely or the file is refused as "<file>:<line>:
 // <problem>". Read: v, vn, vt, f (v, v/vt, v//vn, v/vt/vn; negative = relative), o and g (each
 // starts a new shape), mtllib (material libraries, mtl.cpp, read through the file policy of
-// glance/file_access.h) and usemtl (each run of faces with one o/g name and one material is a
+// glance/io/file_access.h) and usemtl (each run of faces with one o/g name and one material is a
 // shape). Everything else (s, l, p, vw, curves, comments) is skipped unparsed.
 #include "scene/obj_parser.h"
 
-#include "glance/error.h"
-#include "glance/file_access.h"
+#include "glance/core/error.h"
+#include "glance/io/file_access.h"
 #include "scene/quote.h"
 
 #include <algorithm>

@@ -3,7 +3,7 @@
 // piece (obj_pieces.cpp); the mesh builder (obj_build.cpp) reads its result.
 #pragma once
 
-#include "glance/file_access.h"
+#include "glance/io/file_access.h"
 #include "scene/mtl.h"
 #include "scene/obj_corners.h"
 

@@ -2,7 +2,7 @@
 // to the same result as one pass (obj_pieces.cpp; docs/ARCHITECTURE.md, "OBJ, in pieces").
 #pragma once
 
-#include "glance/file_access.h"
+#include "glance/io/file_access.h"
 #include "scene/obj_parser.h"
 
 #include <cstddef>

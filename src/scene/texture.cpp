@@ -3,7 +3,7 @@
 // shows it can hold the pixels), then linear RGBA texels.
 #include "scene/texture.h"
 
-#include "glance/error.h"
+#include "glance/core/error.h"
 #include "image/formats.h"
 #include "io/memory.h"
 

@@ -2,8 +2,8 @@
 // by the OBJ (map_Kd) and glTF (baseColorTexture) loaders (texture.cpp).
 #pragma once
 
-#include "glance/image.h"
-#include "glance/scene.h"
+#include "glance/image/image.h"
+#include "glance/scene/scene.h"
 
 #include <cstdint>
 #include <string>
@@ -17,7 +17,7 @@ class TextureBudget {
   public:
     explicit TextureBudget(const std::string& model, const ImageLimits& limits = {}) : model_(model), limits_(limits) {}
     /// Decodes a PNG or JPEG (the two formats glTF 2.0 §3.8.1 allows, and the two 8-bit formats of
-    /// glance/image.h) by the hardened readers, 8-bit sRGB to linear by the exact EOTF and alpha
+    /// glance/image/image.h) by the hardened readers, 8-bit sRGB to linear by the exact EOTF and alpha
     /// linear; what names it in messages ("m.gltf: image 0 'a.png'"). Throws glance::Error.
     SurfaceTexture decode(const std::vector<unsigned char>& bytes, const std::string& what, std::string name);
     /// Counts a copy of a decoded texture (one image under another sampler) against the same

@@ -1,6 +1,6 @@
-// glance/version.h at run time: glance's version, and Embree's, oneTBB's and OpenEXR's as each
+// glance/core/version.h at run time: glance's version, and Embree's, oneTBB's and OpenEXR's as each
 // library reports it (not the headers glance was built with).
-#include "glance/version.h"
+#include "glance/core/version.h"
 
 #include <embree3/rtcore.h>
 #include <openexr.h>

@@ -8,8 +8,8 @@
 // panel drawn over it. A still, converged view waits for events instead of spinning.
 #include "view/viewer.h"
 
-#include "glance/error.h"
-#include "glance/gl.h"
+#include "glance/core/error.h"
+#include "glance/gl/gl.h"
 #include "view/panel.h"
 #include "view/script.h"
 #include "view/state.h"

@@ -1,7 +1,7 @@
 // The orbit camera of orbit.h.
 #include "view/orbit.h"
 
-#include "glance/angles.h"
+#include "glance/core/angles.h"
 
 #include <glm/glm.hpp>
 

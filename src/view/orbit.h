@@ -2,7 +2,7 @@
 // and two angles about the camera's up vector. Pure arithmetic on glance::Camera (no window).
 #pragma once
 
-#include "glance/scene.h"
+#include "glance/scene/scene.h"
 
 #include <glm/vec3.hpp>
 

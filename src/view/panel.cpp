@@ -3,12 +3,12 @@
 // frame's edits are committed together at the end (a refused one is reported and undone).
 #include "view/panel.h"
 
-#include "glance/aov.h"
-#include "glance/error.h"
-#include "glance/fresnel.h"
-#include "glance/materials.h"
-#include "glance/note_panels.h"
-#include "glance/options.h"
+#include "glance/render/aov.h"
+#include "glance/core/error.h"
+#include "glance/fresnel/fresnel.h"
+#include "glance/fresnel/materials.h"
+#include "glance/render/note_panels.h"
+#include "glance/options/options.h"
 
 #include <imgui.h>
 
@@ -20,7 +20,7 @@
 namespace glance::view {
 
 namespace {
-// A widget's range: the options table's (glance/options.h), as floats inside it, so that no value
+// A widget's range: the options table's (glance/options/options.h), as floats inside it, so that no value
 // the panel offers is one the checks refuse. Widgets clamp what is typed into them too.
 struct Range {
     float lo, hi;

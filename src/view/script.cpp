@@ -2,7 +2,7 @@
 // handler a window event of its kind reaches (docs/VIEWER.md, "For scripts, tests and benchmarks").
 #include "view/script.h"
 
-#include "glance/error.h"
+#include "glance/core/error.h"
 
 #include <algorithm>
 #include <cstdio>

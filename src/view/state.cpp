@@ -2,11 +2,11 @@
 // committed whole (commit) or set back (revert): docs/VIEWER.md, "Every change is all or nothing".
 #include "view/state.h"
 
-#include "glance/angles.h"
-#include "glance/error.h"
-#include "glance/materials.h"
-#include "glance/note_panels.h"
-#include "glance/surface.h"
+#include "glance/core/angles.h"
+#include "glance/core/error.h"
+#include "glance/fresnel/materials.h"
+#include "glance/render/note_panels.h"
+#include "glance/render/surface.h"
 
 #include <sys/stat.h>
 
@@ -183,7 +183,7 @@ void ViewState::revert() {
     sync_fields();
 }
 
-// The note's panels exactly as glance compare makes them (glance/note_panels.h): the blend and
+// The note's panels exactly as glance compare makes them (glance/render/note_panels.h): the blend and
 // the map's range; everything else stays.
 void ViewState::set_panel(int index) {
     const NotePanel panel = note_panels(settings_.look.material)[std::size_t(index)];

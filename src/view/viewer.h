@@ -1,13 +1,13 @@
 // The view module: `glance view`'s window (GLFW 3.3, OpenGL 3.3 core), drawn by GlRenderer
-// (glance/gl.h) with a Dear ImGui panel of every look parameter. Below the CLI, which parses the
+// (glance/gl/gl.h) with a Dear ImGui panel of every look parameter. Below the CLI, which parses the
 // options and loads the files; docs/VIEWER.md has the keys and the design.
 #pragma once
 
-#include "glance/env.h"
-#include "glance/file_access.h"
-#include "glance/image.h"
-#include "glance/render.h"
-#include "glance/scene.h"
+#include "glance/env/env.h"
+#include "glance/io/file_access.h"
+#include "glance/image/image.h"
+#include "glance/render/render.h"
+#include "glance/scene/scene.h"
 
 #include <optional>
 #include <string>

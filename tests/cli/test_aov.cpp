@@ -2,7 +2,7 @@
 // OpenImageIO and glance info read them, and the refusals.
 #include "support.h"
 
-#include <glance/image.h>
+#include <glance/image/image.h>
 
 #include <gtest/gtest.h>
 

@@ -3,9 +3,9 @@
 // output file. Under the sanitizer build these also prove there is no crash.
 #include "support.h"
 
-#include <glance/version.h>
+#include <glance/core/version.h>
 
-#include <glance/image.h>
+#include <glance/image/image.h>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>

@@ -3,9 +3,9 @@
 // aspect ratio sets the image height unless --size was given. Messages as the program says them.
 #include "cli/commands.h"
 
-#include <glance/error.h>
-#include <glance/options.h>
-#include <glance/render.h>
+#include <glance/core/error.h>
+#include <glance/options/options.h>
+#include <glance/render/render.h>
 
 #include <gtest/gtest.h>
 

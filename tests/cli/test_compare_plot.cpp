@@ -1,6 +1,6 @@
 #include "support.h"
 
-#include <glance/image.h>
+#include <glance/image/image.h>
 
 #include <gtest/gtest.h>
 #include <tinyxml2.h>

@@ -4,7 +4,7 @@
 // PNG encoder, SIGABRT in an Embree assertion were the findings).
 #include "support.h"
 
-#include <glance/image.h>
+#include <glance/image/image.h>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -137,7 +137,7 @@ TEST(Finite, InfoJsonOfAMapWithHugeTexelsIsValidAndFindsTheBrightest) {
     expect_all_finite(j, "info");
     const auto& dir = j["light"]["direction"];
     ASSERT_EQ(dir.size(), 3u);
-    // Texel (45, 20): u = 45.5/64, v = 20.5/32 (glance/env.h's convention).
+    // Texel (45, 20): u = 45.5/64, v = 20.5/32 (glance/env/env.h's convention).
     const double pi = 3.14159265358979323846, phi = (45.5 / w - 0.5) * 2 * pi, theta = 20.5 / h * pi;
     const double expect[3] = {std::sin(theta) * std::cos(phi), std::cos(theta), std::sin(theta) * std::sin(phi)};
     double dot = 0;

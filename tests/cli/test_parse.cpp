@@ -1,7 +1,7 @@
 #include "cli/cli.h"
 #include "cli/commands.h"
 #include "support.h"
-#include <glance/error.h>
+#include <glance/core/error.h>
 
 #include <gtest/gtest.h>
 
@@ -57,7 +57,7 @@ TEST(Parse, ErrorsAreOneLineAndNameTheOption) {
     }
 }
 
-// The flags of render, compare and view are the options table's rows (glance/options.h): each
+// The flags of render, compare and view are the options table's rows (glance/options/options.h): each
 // row of a command is in its --help with its value's form and its default, and nothing else is.
 TEST(CliOptions, EveryCommandsHelpIsItsRowsOfTheTable) {
     struct Command {

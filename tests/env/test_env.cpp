@@ -1,7 +1,7 @@
 #include "support.h"
 
-#include <glance/env.h>
-#include <glance/error.h>
+#include <glance/env/env.h>
+#include <glance/core/error.h>
 
 #include <glm/glm.hpp>
 #include <gtest/gtest.h>

@@ -1,8 +1,8 @@
 // Maps with huge texels: the light is still found at the brightest texel, and the light, the
 // ambient SH, the statistics and a render stay finite.
-#include "glance/env.h"
-#include "glance/render.h"
-#include "glance/scene.h"
+#include "glance/env/env.h"
+#include "glance/render/render.h"
+#include "glance/scene/scene.h"
 
 #include <glm/glm.hpp>
 #include <gtest/gtest.h>

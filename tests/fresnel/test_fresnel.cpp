@@ -1,5 +1,5 @@
-// Physics checks of glance/fresnel.h against closed forms, identities and published values.
-#include <glance/fresnel.h>
+// Physics checks of glance/fresnel/fresnel.h against closed forms, identities and published values.
+#include <glance/fresnel/fresnel.h>
 
 #include <gtest/gtest.h>
 

@@ -1,9 +1,9 @@
-// The Fresnel model registry (glance/fresnel_model.h): names and grammar round trip, every
+// The Fresnel model registry (glance/fresnel/fresnel_model.h): names and grammar round trip, every
 // model's grammar errors, the models' surfaces, and the dispatch against fresnel.h's forms.
-#include "glance/error.h"
-#include "glance/fresnel.h"
-#include "glance/fresnel_model.h"
-#include "glance/materials.h"
+#include "glance/core/error.h"
+#include "glance/fresnel/fresnel.h"
+#include "glance/fresnel/fresnel_model.h"
+#include "glance/fresnel/materials.h"
 #include "support.h"
 
 #include <gtest/gtest.h>

@@ -1,9 +1,9 @@
-// The Fresnel parameter ranges of glance/fresnel.h: over them every form returns a finite value
+// The Fresnel parameter ranges of glance/fresnel/fresnel.h: over them every form returns a finite value
 // in [0, 1] (float and double, cos_i from -1 to 1 including 0 and denormals), the stable
 // conductor numerators keep today's values, and every entry point refuses what lies outside.
-#include "glance/fresnel.h"
-#include "glance/materials.h"
-#include "glance/render.h"
+#include "glance/fresnel/fresnel.h"
+#include "glance/fresnel/materials.h"
+#include "glance/render/render.h"
 #include "support.h"
 
 #include <gtest/gtest.h>

@@ -1,10 +1,10 @@
-// The registry's behaviour fields (glance/fresnel_model.h, kFresnelModels) against what the
+// The registry's behaviour fields (glance/fresnel/fresnel_model.h, kFresnelModels) against what the
 // models do: `polarized` is exactly the models whose s and p differ, an omitted parameter is the
 // row's default_value or fit, and the table is a constant expression (what the header's
 // reflectance_sp and parameter read without a call into the library).
-#include "glance/fresnel.h"
-#include "glance/fresnel_model.h"
-#include "glance/materials.h"
+#include "glance/fresnel/fresnel.h"
+#include "glance/fresnel/fresnel_model.h"
+#include "glance/fresnel/materials.h"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
-#include <glance/error.h>
-#include <glance/fresnel.h>
-#include <glance/materials.h>
+#include <glance/core/error.h>
+#include <glance/fresnel/fresnel.h>
+#include <glance/fresnel/materials.h>
 
 #include <gtest/gtest.h>
 

@@ -1,8 +1,8 @@
 // The Fresnel templates on the SIMD batch type glance::simd::Float<N>: lane i equals the scalar
 // float form on lane i's inputs bit for bit, for every form, with lanes that mix TIR and not,
 // eta = 1 and not, and arrival from either side in one batch.
-#include <glance/fresnel.h>
-#include <glance/simd.h>
+#include <glance/fresnel/fresnel.h>
+#include <glance/fresnel/simd.h>
 
 #include <gtest/gtest.h>
 

@@ -3,8 +3,8 @@
 // float render target, and glance_gl's uploads of FresnelParams and ShadingInputs.
 #pragma once
 
-#include <glance/fresnel_model.h>
-#include <glance/shading.h>
+#include <glance/fresnel/fresnel_model.h>
+#include <glance/render/shading.h>
 
 #include "gl/context.h"
 #include "gl/objects.h"

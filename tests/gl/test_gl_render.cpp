@@ -1,14 +1,14 @@
-// render_gl (glance/gl.h, docs/GL.md) against render (glance/render.h): the same scenes, 1 spp,
+// render_gl (glance/gl/gl.h, docs/GL.md) against render (glance/render/render.h): the same scenes, 1 spp,
 // no shadows, linear float, compared by PSNR on the object and on the background separately,
 // away from the silhouette (coverage differs there); the shadow map against the ray-traced
 // shadows; and `glance render --backend gl` through the CLI. Without a GL context a test skips,
 // or fails where the environment variable CI is set (as tests/gl/gl_harness.h).
-#include <glance/env.h>
-#include <glance/error.h>
-#include <glance/gl.h>
-#include <glance/image.h>
-#include <glance/render.h>
-#include <glance/scene.h>
+#include <glance/env/env.h>
+#include <glance/core/error.h>
+#include <glance/gl/gl.h>
+#include <glance/image/image.h>
+#include <glance/render/render.h>
+#include <glance/scene/scene.h>
 
 #include <gtest/gtest.h>
 

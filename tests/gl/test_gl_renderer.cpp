@@ -1,4 +1,4 @@
-// GlRenderer's strong guarantee (glance/gl.h, docs/GL.md "Failures"): a scene, map or film that
+// GlRenderer's strong guarantee (glance/gl/gl.h, docs/GL.md "Failures"): a scene, map or film that
 // the backend or OpenGL refuses leaves the renderer exactly as it was. For each kind of failure
 // (more than 256 materials drawn, a texture or a map wider than GL_MAX_TEXTURE_SIZE, a film past
 // the limits, targets llvmpipe cannot allocate) the resolved sum after the refused call, and
@@ -8,12 +8,12 @@
 // context a test skips, or fails where CI is set (gl_harness.h).
 #include "gl_harness.h"
 
-#include <glance/env.h>
-#include <glance/error.h>
-#include <glance/gl.h>
-#include <glance/image.h>
-#include <glance/render.h>
-#include <glance/scene.h>
+#include <glance/env/env.h>
+#include <glance/core/error.h>
+#include <glance/gl/gl.h>
+#include <glance/image/image.h>
+#include <glance/render/render.h>
+#include <glance/scene/scene.h>
 
 #include <gtest/gtest.h>
 

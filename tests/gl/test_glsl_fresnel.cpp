@@ -1,13 +1,13 @@
-// shaders/fresnel.glsl against include/glance/fresnel.h and the registry's dispatch
-// (glance/fresnel_model.h): the GL implementation evaluates every form over a grid of cos theta
+// shaders/fresnel.glsl against include/glance/fresnel/fresnel.h and the registry's dispatch
+// (glance/fresnel/fresnel_model.h): the GL implementation evaluates every form over a grid of cos theta
 // x surfaces x parameters into an RGBA32F framebuffer, read back with glReadPixels(GL_FLOAT),
 // and each value must be within 1e-5 of the C++ in float. The inputs reach the shader as the
 // bits the C++ gets (RGBA32F textures read with texelFetch).
 #include "gl_harness.h"
 
-#include <glance/fresnel.h>
-#include <glance/fresnel_model.h>
-#include <glance/materials.h>
+#include <glance/fresnel/fresnel.h>
+#include <glance/fresnel/fresnel_model.h>
+#include <glance/fresnel/materials.h>
 
 #include <array>
 #include <cmath>

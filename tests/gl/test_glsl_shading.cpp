@@ -1,14 +1,14 @@
 // shaders/envmap.glsl and shaders/shading.glsl against the C++ they mirror: Environment::radiance
-// (src/env/envmap.cpp), the SH ambient of glance/sh.h, and shade(), shade_layers() and
-// shade_layers_polarized() of glance/shading.h, evaluated by the GL implementation per texel of
+// (src/env/envmap.cpp), the SH ambient of glance/env/sh.h, and shade(), shade_layers() and
+// shade_layers_polarized() of glance/render/shading.h, evaluated by the GL implementation per texel of
 // float input textures and read back. And the example program of shaders/ compiles, links and
 // has the uniforms docs/GLSL.md names.
 #include "gl_harness.h"
 
-#include <glance/env.h>
-#include <glance/image.h>
-#include <glance/materials.h>
-#include <glance/render.h>
+#include <glance/env/env.h>
+#include <glance/image/image.h>
+#include <glance/fresnel/materials.h>
+#include <glance/render/render.h>
 
 #include <glm/geometric.hpp>
 #include <glm/vec4.hpp>
@@ -191,7 +191,7 @@ TEST_F(GlslShading, ShIrradianceMatchesEnvironment) {
 }
 
 // shade() of shading.glsl, with ShadingInputs from resolve_shading uploaded as the uniform struct
-// (docs/GLSL.md), against shade() of glance/shading.h: random normals and views (n toward the
+// (docs/GLSL.md), against shade() of glance/render/shading.h: random normals and views (n toward the
 // viewer), Env(r) values and light visibilities, for looks that reach every branch (a dielectric
 // and a conductor, s = 0, kd = ks = 0, the light behind the surface).
 TEST_F(GlslShading, ShadeMatchesShadingH) {

@@ -5,7 +5,7 @@
 // coefficients, TONE_MAP_*) shows here, not only in an image test.
 #include "gl_harness.h"
 
-#include <glance/image.h>
+#include <glance/image/image.h>
 
 #include <algorithm>
 #include <cmath>

@@ -1,6 +1,6 @@
 // What the EXR and PNG writers say besides the pixels (primaries, premultiplied alpha, the
 // command line), and the EXR channel layouts the reader accepts.
-#include "glance/image.h"
+#include "glance/image/image.h"
 #include "support.h"
 
 #include <OpenEXR/ImfChannelList.h>

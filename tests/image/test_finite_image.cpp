@@ -1,7 +1,7 @@
 // Finite numbers out of every image writer: the tone map is in [0, 1] for every float (inf and
 // NaN included), the PNG encoder never indexes past its table, and the linear writers (.exr,
 // .pfm, .hdr) never write NaN or infinity, whatever the pixels and the exposure.
-#include "glance/image.h"
+#include "glance/image/image.h"
 #include "support.h"
 
 #include <gtest/gtest.h>

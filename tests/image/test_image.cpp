@@ -1,7 +1,7 @@
 #include "support.h"
 
-#include <glance/error.h>
-#include <glance/image.h>
+#include <glance/core/error.h>
+#include <glance/image/image.h>
 
 #include <gtest/gtest.h>
 

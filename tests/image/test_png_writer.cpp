@@ -3,7 +3,7 @@
 // each chunk's CRC is that of its bytes.
 #include "../../src/image/formats.h"
 
-#include <glance/error.h>
+#include <glance/core/error.h>
 
 #include <gtest/gtest.h>
 #include <png.h>

@@ -1,7 +1,7 @@
-// The tone maps' table (glance/image.h, tone_maps()): each row's name parses to its operator, in
+// The tone maps' table (glance/image/image.h, tone_maps()): each row's name parses to its operator, in
 // the enum's order (the GLSL's TONE_MAP_X are int(id)), and a refusal lists the table's names.
-#include "glance/error.h"
-#include "glance/image.h"
+#include "glance/core/error.h"
+#include "glance/image/image.h"
 
 #include <gtest/gtest.h>
 

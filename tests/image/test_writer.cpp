@@ -5,8 +5,8 @@
 
 #include "../../src/image/formats.h" // the policy's internal pieces: temp names, the sticky rule
 
-#include <glance/error.h>
-#include <glance/image.h>
+#include <glance/core/error.h>
+#include <glance/image/image.h>
 
 #include <gtest/gtest.h>
 

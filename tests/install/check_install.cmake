@@ -6,7 +6,7 @@ execute_process(COMMAND ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefi
 if(rc)
   message(FATAL_ERROR "cmake --install failed: ${rc}")
 endif()
-foreach(f bin/glance include/glance/fresnel.h include/glance/version.h share/man/man1/glance.1
+foreach(f bin/glance include/glance/fresnel/fresnel.h include/glance/core/version.h share/man/man1/glance.1
           share/bash-completion/completions/glance share/glance/shaders/shading.glsl)
   if(NOT EXISTS ${prefix}/${f})
     message(FATAL_ERROR "not installed: ${f}")

@@ -1,8 +1,8 @@
-// The file-access policy (glance/file_access.h), checked arithmetic and printable().
+// The file-access policy (glance/io/file_access.h), checked arithmetic and printable().
 #include "support.h"
 
-#include <glance/error.h>
-#include <glance/file_access.h>
+#include <glance/core/error.h>
+#include <glance/io/file_access.h>
 
 #include <nlohmann/json.hpp>
 

@@ -1,9 +1,9 @@
-// The background kinds' table (glance/render.h, kBackgroundKinds) and parse_background
-// (glance/options.h), which reads it: each word parses to its kind, r,g,b to a colour, and the
+// The background kinds' table (glance/render/render.h, kBackgroundKinds) and parse_background
+// (glance/options/options.h), which reads it: each word parses to its kind, r,g,b to a colour, and the
 // refusal lists the table's words.
-#include "glance/error.h"
-#include "glance/options.h"
-#include "glance/render.h"
+#include "glance/core/error.h"
+#include "glance/options/options.h"
+#include "glance/render/render.h"
 
 #include <gtest/gtest.h>
 

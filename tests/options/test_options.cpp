@@ -1,10 +1,10 @@
-// The options table (glance/options.h): its defaults are the library's, its ranges are the ones
+// The options table (glance/options/options.h): its defaults are the library's, its ranges are the ones
 // the library's checks accept, every field the checks name has an option that answers for it,
 // and the table's own checks refuse what they say they refuse.
-#include <glance/error.h>
-#include <glance/fresnel.h>
-#include <glance/options.h>
-#include <glance/render.h>
+#include <glance/core/error.h>
+#include <glance/fresnel/fresnel.h>
+#include <glance/options/options.h>
+#include <glance/render/render.h>
 
 #include <gtest/gtest.h>
 

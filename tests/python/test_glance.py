@@ -342,7 +342,7 @@ def test_help_lists_every_option():
 
 
 def test_render_keywords_docstring_and_stub_are_the_options_table():
-    # The keywords, their defaults and their types come from one table (glance/options.h): the
+    # The keywords, their defaults and their types come from one table (glance/options/options.h): the
     # docstring is made from it, and the stub that type checkers read must say the same.
     import ast
     rows = {r["key"]: r for r in glance._glance._render_options()}
@@ -380,7 +380,7 @@ def test_render_keywords_docstring_and_stub_are_the_options_table():
 
 
 def test_write_image_tone_maps_are_the_tone_map_table():
-    # write_image's tonemap takes the names of glance/image.h's tone_maps(); the stub's Literal,
+    # write_image's tonemap takes the names of glance/image/image.h's tone_maps(); the stub's Literal,
     # which type checkers read, must list the same ones, and the module's default be one of them.
     import ast
     names = glance._glance._tone_maps()

@@ -4,7 +4,7 @@
 // exact Fresnel written independently as sin/tan of angle sums).
 #include "support.h"
 
-#include <glance/image.h>
+#include <glance/image/image.h>
 
 #include <glm/glm.hpp>
 #include <gtest/gtest.h>

@@ -2,9 +2,9 @@
 // the sum of the two light layers) and, on the analytic sphere, their closed forms.
 #include "sphere_view.h"
 
-#include <glance/error.h>
-#include <glance/fresnel.h>
-#include <glance/render.h>
+#include <glance/core/error.h>
+#include <glance/fresnel/fresnel.h>
+#include <glance/render/render.h>
 
 #include <glm/glm.hpp>
 #include <gtest/gtest.h>

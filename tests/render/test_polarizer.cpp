@@ -1,12 +1,12 @@
-// The polarizing filter (--polarizer, glance/shading.h shade_layers_polarized) against its closed
+// The polarizing filter (--polarizer, glance/render/shading.h shade_layers_polarized) against its closed
 // form on the analytic sphere, written here from the conventions of docs/FRESNEL.md alone: the
 // camera basis projected per ray, s = normalize(N × V), Malus's law on each part, R_s and R_p in
 // Hecht's angle form.
 #include "sphere_view.h"
 
-#include <glance/error.h>
-#include <glance/fresnel.h>
-#include <glance/render.h>
+#include <glance/core/error.h>
+#include <glance/fresnel/fresnel.h>
+#include <glance/render/render.h>
 
 #include <glm/glm.hpp>
 #include <gtest/gtest.h>

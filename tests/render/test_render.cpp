@@ -1,7 +1,7 @@
-#include <glance/error.h>
-#include <glance/fresnel.h>
-#include <glance/materials.h>
-#include <glance/render.h>
+#include <glance/core/error.h>
+#include <glance/fresnel/fresnel.h>
+#include <glance/fresnel/materials.h>
+#include <glance/render/render.h>
 
 #include <glm/glm.hpp>
 #include <gtest/gtest.h>
@@ -27,7 +27,7 @@ RenderSettings small(int size = 48) {
     s.camera.position = {0, 0, 4};
     return s;
 }
-// The one shading definition (glance/shading.h) with a look resolved under env, as render() calls it.
+// The one shading definition (glance/render/shading.h) with a look resolved under env, as render() calls it.
 glm::vec3 shade_look(const Environment& env, const Look& look, glm::vec3 n, glm::vec3 v, float visibility) {
     return shade(resolve_shading(look, env), n, v, env.radiance(mirror_direction(n, v)), visibility);
 }

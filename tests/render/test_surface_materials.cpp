@@ -1,10 +1,10 @@
 // A model file's materials on the note's two layers (src/render/surface.cpp, docs/MATERIALS.md):
 // each mapping against the one shading definition called with the inputs the table gives, the
 // texture sampler's wrap and filter modes, the look's overrides, vertex colours and opacity.
-#include <glance/error.h>
-#include <glance/fresnel.h>
-#include <glance/render.h>
-#include <glance/surface.h>
+#include <glance/core/error.h>
+#include <glance/fresnel/fresnel.h>
+#include <glance/render/render.h>
+#include <glance/render/surface.h>
 
 #include <glm/glm.hpp>
 #include <gtest/gtest.h>

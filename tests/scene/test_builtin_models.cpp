@@ -1,7 +1,7 @@
-// The built-in models' table (glance/scene.h, builtin_models()): every name loads, is no path,
+// The built-in models' table (glance/scene/scene.h, builtin_models()): every name loads, is no path,
 // and is the one list the messages and help texts give; other names are not built in.
-#include "glance/error.h"
-#include "glance/scene.h"
+#include "glance/core/error.h"
+#include "glance/scene/scene.h"
 
 #include <gtest/gtest.h>
 

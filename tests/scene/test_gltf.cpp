@@ -3,9 +3,9 @@
 // "Hostile input, round 2" is a case here.
 #include "support.h"
 
-#include <glance/error.h>
-#include <glance/file_access.h>
-#include <glance/scene.h>
+#include <glance/core/error.h>
+#include <glance/io/file_access.h>
+#include <glance/scene/scene.h>
 
 #include <nlohmann/json.hpp>
 

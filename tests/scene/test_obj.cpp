@@ -2,8 +2,8 @@
 // index forms and ranges, line ends, BOM, o/g meshes, polygon triangulation.
 #include "support.h"
 
-#include <glance/error.h>
-#include <glance/scene.h>
+#include <glance/core/error.h>
+#include <glance/scene/scene.h>
 
 #include <glm/glm.hpp>
 #include <gtest/gtest.h>

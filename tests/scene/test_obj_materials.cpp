@@ -3,9 +3,9 @@
 #include "support.h"
 #include "texture_support.h"
 
-#include <glance/error.h>
-#include <glance/file_access.h>
-#include <glance/scene.h>
+#include <glance/core/error.h>
+#include <glance/io/file_access.h>
+#include <glance/scene/scene.h>
 
 #include <glm/glm.hpp>
 #include <gtest/gtest.h>

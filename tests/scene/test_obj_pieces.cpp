@@ -3,8 +3,8 @@
 // the same line — whatever the line ends, index forms and statements, and wherever they fall.
 #include "support.h"
 
-#include <glance/error.h>
-#include <glance/scene.h>
+#include <glance/core/error.h>
+#include <glance/scene/scene.h>
 
 #include "scene/obj.h"
 

@@ -1,7 +1,7 @@
 #include "support.h"
 
-#include <glance/error.h>
-#include <glance/scene.h>
+#include <glance/core/error.h>
+#include <glance/scene/scene.h>
 
 #include <glm/glm.hpp>
 #include <gtest/gtest.h>

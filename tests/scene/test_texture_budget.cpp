@@ -4,8 +4,8 @@
 #include "scene/texture.h"
 #include "texture_support.h"
 
-#include <glance/error.h>
-#include <glance/scene.h>
+#include <glance/core/error.h>
+#include <glance/scene/scene.h>
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
-// glance/version.h: the headers' version macros, the library's version at run time, and the
+// glance/core/version.h: the headers' version macros, the library's version at run time, and the
 // versions of Embree, oneTBB and OpenEXR as those libraries report themselves.
-#include <glance/version.h>
+#include <glance/core/version.h>
 
 #include <embree3/rtcore_config.h>
 #include <gtest/gtest.h>

@@ -2,7 +2,7 @@
 // what a drag, a scroll and a pan do, in closed form.
 #include "view/orbit.h"
 
-#include <glance/angles.h>
+#include <glance/core/angles.h>
 
 #include <glm/glm.hpp>
 #include <gtest/gtest.h>

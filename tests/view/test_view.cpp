@@ -12,10 +12,10 @@
 #include "view/orbit.h"
 #include "view/viewer.h"
 
-#include <glance/env.h>
-#include <glance/image.h>
-#include <glance/materials.h>
-#include <glance/note_panels.h>
+#include <glance/env/env.h>
+#include <glance/image/image.h>
+#include <glance/fresnel/materials.h>
+#include <glance/render/note_panels.h>
 
 #include <gtest/gtest.h>
 
@@ -192,7 +192,7 @@ TEST_F(View, DroppedFilesLoadAndBadOnesLeaveTheViewAsItWas) {
     EXPECT_EQ(glance::load_image(shot).pixels, glance::load_image(ref).pixels);
 }
 
-// Files a drop must refuse whole, each of another failure kind (glance/gl.h: the renderer's
+// Files a drop must refuse whole, each of another failure kind (glance/gl/gl.h: the renderer's
 // limits; the viewer's own: a file that is not a regular file).
 struct BadFiles {
     std::string many_materials, wide_texture, wide_map, fifo;

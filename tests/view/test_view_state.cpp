@@ -8,13 +8,13 @@
 #include "support.h"
 #include "view/state.h"
 
-#include <glance/angles.h>
-#include <glance/env.h>
-#include <glance/error.h>
-#include <glance/image.h>
-#include <glance/note_panels.h>
-#include <glance/render.h>
-#include <glance/scene.h>
+#include <glance/core/angles.h>
+#include <glance/env/env.h>
+#include <glance/core/error.h>
+#include <glance/image/image.h>
+#include <glance/render/note_panels.h>
+#include <glance/render/render.h>
+#include <glance/scene/scene.h>
 
 #include <gtest/gtest.h>
 

@@ -1,11 +1,12 @@
 // A program built against the installed glance package, once through CMake's find_package and
 // once through pkg-config: a Fresnel value, a render, the versions, and glm as a consumer
-// configures it (glance imposes no GLM macros: .r is glm's alias of .x).
-#include <glance/env.h>
-#include <glance/fresnel.h>
-#include <glance/materials.h>
-#include <glance/render.h>
-#include <glance/version.h>
+// configures it (glance imposes no GLM macros: .r is glm's alias of .x). The headers by module
+// (glance/<module>/x.h), and one by its old path, which forwards.
+#include <glance/env/env.h>
+#include <glance/fresnel/fresnel.h>
+#include <glance/fresnel/materials.h>
+#include <glance/render/render.h>
+#include <glance/version.h> // a header's 0.2 path: its forwarding header, kept for one release
 
 #include <cmath>
 #include <cstdio>

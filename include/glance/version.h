@@ -1,0 +1,5 @@
+// glance/version.h moved to glance/core/version.h in glance 0.3 (the headers by module); this
+// forwarding header is kept for one release and goes in 0.4.
+#pragma once
+
+#include "glance/core/version.h"
