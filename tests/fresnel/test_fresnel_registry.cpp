@@ -88,6 +88,11 @@ TEST(FresnelRegistry, PolarizedSplitsEveryChannelOfAResolvedModel) {
 // An omitted parameter is the row's: fitted per channel where the row has a fit, else its
 // default_value, through parameter() and resolve_fresnel alike; a given one is used as given.
 TEST(FresnelRegistry, AnOmittedParameterIsTheRowsDefault) {
+    for (const ModelInfo& m : fresnel_models()) { // a fit is a default: of an optional parameter that exists
+        if (!m.parameter.fit) continue;
+        EXPECT_FALSE(m.parameter.required) << m.name;
+        EXPECT_TRUE(m.has_parameter()) << m.name;
+    }
     for (const ModelInfo& m : fresnel_models()) {
         if (m.parameter.required) continue;
         const ModelParameter& p = m.parameter;

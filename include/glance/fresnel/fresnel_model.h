@@ -97,7 +97,9 @@ constexpr bool registry_is_consistent() {
         const ModelInfo& m = kFresnelModels[i];
         if (m.id != FresnelModel(i)) return false;                              // model_info indexes by the enum
         if (m.plot == PlotRole::Reference && !m.polarized) return false;       // the plot dashes its s and p
-        if (m.parameter.fit && (m.parameter.required || !m.has_parameter())) return false; // a fit is a default
+        // (That a fit is a default, never of a required or absent parameter, is checked at run time,
+        // tests/fresnel/test_fresnel_registry.cpp: GCC's sanitizers make a function pointer's
+        // comparison with null no constant expression.)
     }
     return true;
 }
