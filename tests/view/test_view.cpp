@@ -128,7 +128,13 @@ void expect_same_view(View& t, const std::string& view_args, const std::string& 
     const std::string shot = t.path("view-" + name + ".pfm"), ref = t.path("render-" + name + ".pfm");
     const RunResult v = t.view(view_args + " --frames 12 --screenshot '" + shot + "' -q");
     ASSERT_EQ(v.status, 0) << v.err;
-    const RunResult r = run_glance("render " + render_args + " --backend gl -o '" + ref + "' -q");
+    // The reference, headless: under the sanitizers without LeakSanitizer's exit scan, which
+    // here crashes in LSan itself ("Tracer caught signal 11", reading a dynamic-TLS block of a
+    // Mesa module at 0x1440: GCC 12's runtime on glibc 2.36), and only when this process starts
+    // it. The leaks of the GL backend stay checked in process (tests/gl) and by the view above.
+    const char* asan = std::getenv("ASAN_OPTIONS");
+    const RunResult r = View::run_with_env("ASAN_OPTIONS=" + std::string(asan ? asan : "") + ":detect_leaks=0 ",
+                                           "render " + render_args + " --backend gl -o '" + ref + "' -q");
     ASSERT_EQ(r.status, 0) << r.err;
     const double db = psnr(glance::load_image(ref), glance::load_image(shot));
     ::testing::Test::RecordProperty("psnr_db_" + name, std::isinf(db) ? "inf" : std::to_string(db));
