@@ -1,4 +1,4 @@
-// The command-line front end (the glance_cli library, linked into the glance program only):
+// Internal to the cli module: the command-line front end (the glance_cli library, linked into the glance program only):
 // option value parsers and the commands.
 //
 // Every parser throws glance::Error with a one-line message that names the option and the

@@ -1,4 +1,4 @@
-// Checked arithmetic for numbers that come from a file: every offset, stride and count that a
+// Internal to the io module: checked arithmetic for numbers that come from a file: every offset, stride and count that a
 // format declares goes through these before it indexes memory (docs/RELIABILITY.md). Each
 // returns nullopt or false where the exact result does not fit, instead of wrapping.
 #pragma once

@@ -1,4 +1,4 @@
-// The view module: `glance view`'s window (GLFW 3.3, OpenGL 3.3 core), drawn by GlRenderer
+// Internal to the view module, its entry for the cli module: `glance view`'s window (GLFW 3.3, OpenGL 3.3 core), drawn by GlRenderer
 // (glance/gl/gl.h) with a Dear ImGui panel of every look parameter. Below the CLI, which parses the
 // options and loads the files; docs/VIEWER.md has the keys and the design.
 #pragma once
