@@ -29,7 +29,8 @@ find_package(TinyGLTF REQUIRED)
 find_package(glm REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
-find_package(nlohmann_json 3 REQUIRED) # glTF: glance checks the JSON before tinygltf reads it
+find_package(nlohmann_json 3 REQUIRED) # glTF: glance checks the JSON before tinygltf reads it; the batch manifest
+find_package(tomlplusplus 3 REQUIRED)  # batch job files (Debian 12's libtomlplusplus-dev: a shared library, not header-only)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)
@@ -62,6 +63,7 @@ endif()
 add_library(glance_objects OBJECT
   src/io/file_access.cpp
   src/io/printable.cpp
+  src/io/sha256.cpp
   src/fresnel/fresnel_model.cpp
   src/fresnel/materials.cpp
   src/image/image.cpp
@@ -100,6 +102,10 @@ add_library(glance_objects OBJECT
   src/options/camera_choice.cpp
   src/options/fresnel_request.cpp
   src/plot/canvas.cpp
+  src/batch/job_file.cpp
+  src/batch/items.cpp
+  src/batch/cameras.cpp
+  src/batch/manifest.cpp
   src/version/version.cpp
 )
 # glance/core/version.h, generated: the headers' version, installed with them.
@@ -115,7 +121,7 @@ target_include_directories(glance_objects PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/sr
 target_compile_definitions(glance_objects PUBLIC GLM_FORCE_XYZW_ONLY)
 target_compile_options(glance_objects PRIVATE ${GLANCE_WARNINGS})
 set(GLANCE_PRIVATE_DEPS embree TBB::tbb OpenEXR::OpenEXR OpenEXR::OpenEXRCore PkgConfig::PNG PkgConfig::TURBOJPEG PkgConfig::DEFLATE fmt::fmt
-    nlohmann_json::nlohmann_json)
+    nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus)
 target_link_libraries(glance_objects PUBLIC glm::glm PRIVATE ${GLANCE_PRIVATE_DEPS})
 if(GLANCE_FUZZ)
   # Instrumented copies of the header-only parsers instead of Debian's shared builds.
@@ -161,6 +167,8 @@ add_library(glance_cli STATIC
   src/cli/fresnel_command.cpp
   src/cli/plot_command.cpp
   src/cli/view_command.cpp
+  src/cli/batch.cpp
+  src/cli/batch_run.cpp
 )
 target_include_directories(glance_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_options(glance_cli PRIVATE ${GLANCE_WARNINGS})
@@ -303,7 +311,7 @@ if(BUILD_SHARED_LIBS)
   set(GLANCE_PC_LIBS_PRIVATE "")
   set(GLANCE_STATIC_DEPENDENCIES "")
 else()
-  set(GLANCE_PC_REQUIRES_PRIVATE "Requires.private: tbb OpenEXR libpng libturbojpeg libdeflate fmt stb tinygltf")
+  set(GLANCE_PC_REQUIRES_PRIVATE "Requires.private: tbb OpenEXR libpng libturbojpeg libdeflate fmt stb tinygltf tomlplusplus")
   set(GLANCE_PC_LIBS_PRIVATE "Libs.private: -lembree3")
   set(GLANCE_STATIC_DEPENDENCIES [=[
 find_dependency(embree 3)
@@ -312,6 +320,7 @@ find_dependency(OpenEXR 3)
 find_dependency(TinyGLTF)
 find_dependency(fmt)
 find_dependency(nlohmann_json 3)
+find_dependency(tomlplusplus 3)
 find_dependency(PkgConfig)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)

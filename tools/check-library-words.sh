@@ -10,7 +10,7 @@
 set -euo pipefail
 src=$1 module=${2:-}
 status=0
-modules=(io fresnel image env scene render options plot gl version)
+modules=(io fresnel image env scene render options plot gl version batch)
 if found=$(cd "$src/src" && grep -rnP '"(?:[^"\\]|\\.)*--[a-z]' "${modules[@]}"); then
   echo "check-library-words: a library message names a flag (name the field instead):" >&2
   echo "$found" >&2

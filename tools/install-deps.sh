@@ -10,6 +10,7 @@ packages=(
   libdeflate-dev                    # PNG output's compression
   libtinygltf-dev nlohmann-json3-dev  # glTF (and JSON in tests)
   libglm-dev libcli11-dev libfmt-dev
+  libtomlplusplus-dev               # glance batch's job files (TOML)
   libgtest-dev libbenchmark-dev libtinyxml2-dev   # tests (tinyxml2 checks the SVG plots)
   libepoxy-dev libegl-dev libegl-mesa0 libgl1-mesa-dri glslang-tools  # tests/gl: headless EGL + GL (llvmpipe), glslangValidator
   libglfw3-dev libimgui-dev xvfb xauth  # glance view: window, panel; tests/view and bench/view.sh run it under Xvfb

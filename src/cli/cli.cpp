@@ -95,6 +95,8 @@ void name_value_forms(CLI::App& app) {
         {"plot", "output", "FILE"},        {"plot", "ior", "ETA,..."},         {"plot", "models", "MODEL,..."},
         {"plot", "material", "NAME,..."},
         {"info", "file", "FILE"},
+        {"batch", "job", "JOB.toml"},      {"batch", "output", "DIR"},        {"batch", "only", "PATTERN"},
+        {"batch", "threads", "N"},
     };
     for (CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; }))
         for (CLI::Option* o : sub->get_options()) {
@@ -186,6 +188,17 @@ int run(int argc, char** argv) {
     info_cmd->add_option("file", info_path, "Environment map, model file, or built-in name")->required();
     info_cmd->add_flag("--json", info_json, "Machine-readable output");
 
+    BatchArgs ba;
+    CLI::App* batch_cmd = app.add_subcommand("batch", "Render every item of a job file: models x maps x looks x cameras "
+                                                      "(turntables, orbit spheres), resumable (docs/BATCH.md)");
+    batch_cmd->add_option("job", ba.job, "The job file (TOML): its keys are the render options' (glance batch --keys)");
+    batch_cmd->add_option("-o,--output", ba.output_dir, "The folder of every output and of manifest.jsonl (default: the job file's name)");
+    batch_cmd->add_option("--only", ba.only, "Only the items whose id matches PATTERN (a shell pattern: 'teapot/*')");
+    batch_cmd->add_option("--threads", ba.threads, "Worker threads of each render, over the job's (0 = all cores)");
+    batch_cmd->add_flag("--list", ba.list, "Print each item's id and outputs, render nothing");
+    batch_cmd->add_flag("--keys", ba.keys, "Print the job file's option keys as a Markdown table");
+    batch_cmd->add_flag("-q,--quiet", ba.quiet, "No progress lines, only the summary");
+
     name_value_forms(app);
     render_args.command_line = compare_args.command_line = view_args.command_line = command_line(argc, argv);
 
@@ -240,7 +253,8 @@ int run(int argc, char** argv) {
         return 2;
     }
     install_interrupt_cleanup();
-    const Command command = *info_cmd      ? Command::Info
+    const Command command = *batch_cmd     ? Command::Batch
+                            : *info_cmd    ? Command::Info
                             : *compare_cmd ? Command::Compare
                             : *view_cmd    ? Command::View
                             : *fresnel_cmd ? Command::Fresnel
@@ -249,6 +263,7 @@ int run(int argc, char** argv) {
     try {
         switch (command) {
         case Command::Info: return do_info(info_path, info_json);
+        case Command::Batch: return do_batch(ba);
         case Command::Compare: return do_compare(parse_render_args(compare_args), panels, panels_only);
         case Command::View: return do_view(parse_render_args(view_args), va);
         case Command::Fresnel: return do_fresnel(fa);

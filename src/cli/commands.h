@@ -24,7 +24,7 @@
 
 namespace glance::cli {
 
-enum class Command { Render, Compare, View, Fresnel, Plot, Info };
+enum class Command { Render, Compare, View, Fresnel, Plot, Info, Batch };
 
 /// A library error as the command's user reads it: "<flag>: <problem>" when its field has a flag.
 std::string message_for(Command command, const Error& e);
@@ -118,6 +118,16 @@ int do_plot(const PlotArgs& args);
 std::string eta_range();
 std::string f0_range();
 std::string k_range();
+
+/// glance batch's command line (docs/BATCH.md).
+struct BatchArgs {
+    std::string job;              ///< the job file; empty with keys
+    std::optional<std::string> output_dir, only, threads;
+    bool list = false, keys = false, quiet = false;
+};
+int do_batch(const BatchArgs& args);
+/// The job file's keys, the options table's batch rows, as a Markdown table (docs/BATCH.md holds it).
+std::string batch_keys_table();
 
 std::string json_string(std::string_view s);
 /// Every number glance writes into JSON: %.<digits>g (or %.<digits>f with fixed, for --timings,

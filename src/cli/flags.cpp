@@ -50,6 +50,7 @@ std::string message_for(Command command, const Error& e) {
     case Command::Fresnel: return spell_error(e, [](std::string_view f) { return std::string(lookup(kFresnelFlags, f)); });
     case Command::Plot: return spell_error(e, [](std::string_view f) { return std::string(lookup(kPlotFlags, f)); });
     case Command::Info: return e.what();
+    case Command::Batch: return e.what(); // the job file's errors name their lines and keys (glance/batch/job.h)
     }
     return e.what();
 }
