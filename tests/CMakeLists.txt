@@ -49,9 +49,11 @@ glance_test(test_surface render/test_surface_materials.cpp)
 glance_test(test_options options/test_options.cpp)
 glance_test(test_cli LINK glance_cli cli/test_parse.cpp cli/test_bad_input.cpp cli/test_interrupt.cpp
   cli/test_fresnel_command.cpp cli/test_compare_plot.cpp cli/test_finite.cpp cli/test_aov.cpp cli/test_camera_choice.cpp
-  cli/test_named_inputs.cpp)
+  cli/test_named_inputs.cpp cli/test_batch.cpp)
 target_link_libraries(test_cli PRIVATE PkgConfig::ZLIB) # PNG files of known bytes (scene/texture_support.h)
 glance_test(test_materials fresnel/test_materials.cpp)
+# glance batch's library half (glance/batch/, glance/io/sha256.h): the job file, its items, the manifest.
+glance_test(test_batch batch/test_sha256.cpp batch/test_job.cpp batch/test_manifest.cpp)
 glance_test(test_version version/test_version.cpp)
 glance_test(test_plot LINK glance_internal plot/test_canvas.cpp)
 target_link_libraries(test_plot PRIVATE PkgConfig::STB) # stb_easy_font, the reference count
