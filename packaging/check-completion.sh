@@ -25,4 +25,6 @@ expect gl render --backend g
 expect gold render --material go
 expect exact render --blend ex
 expect sphere render sph
+expect batch bat
+expect --list batch --li
 exit $fail

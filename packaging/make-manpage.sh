@@ -10,7 +10,7 @@ extra=$(mktemp)
 trap 'rm -f "$extra"' EXIT
 {
   echo "[COMMANDS]"
-  for cmd in render compare view fresnel plot info; do
+  for cmd in render compare view fresnel plot info batch; do
     echo ".SS glance $cmd"
     echo ".nf"
     # roff: a leading dot or quote would be a request, and backslashes escapes.

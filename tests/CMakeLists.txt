@@ -107,7 +107,7 @@ glance_test(test_view_state LINK glance_view view/test_view_state.cpp)
 # The man page (packaging/make-manpage.sh) documents every command, and renders; the bash
 # completion completes commands, options and values against the built program.
 add_test(NAME packaging.man_page_documents_every_command
-  COMMAND bash -c "test -s glance.1 && for c in render compare view fresnel plot info; do grep -q \"^.SS glance $c\" glance.1 || { echo \"no section for $c\"; exit 1; }; done && man -l -Tutf8 glance.1 | grep -q -- --screenshot"
+  COMMAND bash -c "test -s glance.1 && for c in render compare view fresnel plot info batch; do grep -q \"^.SS glance $c\" glance.1 || { echo \"no section for $c\"; exit 1; }; done && man -l -Tutf8 glance.1 | grep -q -- --screenshot"
   WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
 add_test(NAME packaging.bash_completion_completes_commands_options_and_values
   COMMAND ${PROJECT_SOURCE_DIR}/packaging/check-completion.sh $<TARGET_FILE:glance_program>)

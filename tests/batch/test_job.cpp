@@ -131,7 +131,7 @@ TEST(BatchJob, ThreadsAreNotAParameterOfTheOutput) {
     EXPECT_NE(parameters("spp = 2\n"), parameters("spp = 3\n"));
 }
 
-TEST(BatchCameras, ViewDirectionTurnsAboutUpRightHanded) {
+TEST(BatchViews, ViewDirectionTurnsAboutUpRightHanded) {
     const glm::vec3 up(0, 1, 0), forward(0, 0, 1);
     const glm::vec3 a = glance::view_direction(up, forward, 0, 0), b = glance::view_direction(up, forward, 90, 0);
     const glm::vec3 c = glance::view_direction(up, forward, 0, 90);
@@ -143,7 +143,7 @@ TEST(BatchCameras, ViewDirectionTurnsAboutUpRightHanded) {
     EXPECT_NEAR(std::asin(d.y) * 180 / 3.14159265358979, 20, 1e-4);
 }
 
-TEST(BatchCameras, TurntableViewsAreEvenlySpacedInAzimuth) {
+TEST(BatchViews, TurntableViewsAreEvenlySpacedInAzimuth) {
     glance::JobCamera c;
     c.path = glance::CameraPath::Turntable, c.views = 24, c.elevation_deg = 20, c.azimuth_deg = 10;
     const std::vector<glance::JobView> v = glance::camera_views(c);
@@ -156,7 +156,7 @@ TEST(BatchCameras, TurntableViewsAreEvenlySpacedInAzimuth) {
 
 // The Fibonacci lattice covers the sphere evenly: its directions' mean is near the centre, and
 // each octant holds about an eighth; a hemisphere stays above the horizon.
-TEST(BatchCameras, OrbitViewsSpreadEvenlyOverTheSphereOrHemisphere) {
+TEST(BatchViews, OrbitViewsSpreadEvenlyOverTheSphereOrHemisphere) {
     glance::JobCamera c;
     c.path = glance::CameraPath::Orbit, c.views = 400;
     const std::vector<glance::JobView> sphere = glance::camera_views(c);
