@@ -199,3 +199,61 @@ TEST(Batch, TheDocsListEveryKeyAsBatchKeysPrintsThem) {
     const std::string doc = test::read_bytes(std::string(GLANCE_TEST_DIR) + "/../docs/BATCH.md");
     EXPECT_NE(doc.find(keys.out), std::string::npos) << "docs/BATCH.md's key table is not glance batch --keys's output:\n" << keys.out;
 }
+
+// Two models under one map at two turns, in two looks (one of them the 8-bit map) and three
+// orbit views: each model is loaded and its BVH built once, the map loaded once.
+TEST(Batch, EachModelAndMapIsLoadedOnceForAllTheirItems) {
+    test::ScratchDir dir;
+    test::write_bytes(dir / "job.toml", R"(size = [48, 48]
+spp = 1
+models = ["sphere", "torus"]
+maps = [{ path = "default", name = "sky", rotations = [0, 90] }]
+[[looks]]
+name = "plain"
+[[looks]]
+name = "ldr"
+env_range = "ldr"
+[[cameras]]
+orbit = 3
+hemisphere = true
+)");
+    const test::RunResult r = test::run_glance("batch job.toml -q -o out", dir.path.string());
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.err.find("24 items: 24 rendered"), std::string::npos) << r.err;
+    const std::string manifest = test::read_bytes(dir / "out/manifest.jsonl");
+    const auto count = [&](const std::string& word) {
+        std::size_t n = 0;
+        for (std::size_t at = manifest.find(word); at != std::string::npos; at = manifest.find(word, at + 1)) ++n;
+        return n;
+    };
+    EXPECT_EQ(count("\"load_model\""), 2u);
+    EXPECT_EQ(count("\"bvh\""), 2u);
+    EXPECT_EQ(count("\"load_env\""), 1u);
+    EXPECT_NE(test::read_bytes(dir / "out/torus_sky-r0_plain_0000.png"), test::read_bytes(dir / "out/torus_sky-r90_plain_0000.png"));
+    EXPECT_NE(test::read_bytes(dir / "out/torus_sky-r0_plain_0001.png"), test::read_bytes(dir / "out/torus_sky-r0_plain_0002.png"))
+        << "the orbit's views differ";
+}
+
+// A map turned by the job, made from the map loaded once, is the map glance render turns.
+TEST(Batch, AMapTurnedByTheJobRendersAsRenderTurnsIt) {
+    test::ScratchDir dir;
+    test::write_bytes(dir / "job.toml", R"(size = [64, 48]
+spp = 1
+models = ["torus"]
+maps = [{ path = "default", name = "sky", rotations = [90] }]
+[[looks]]
+name = "hdr"
+[[looks]]
+name = "ldr"
+env_range = "ldr"
+)");
+    ASSERT_EQ(test::run_glance("batch job.toml -q -o out", dir.path.string()).status, 0);
+    for (const std::string range : {"hdr", "ldr"}) {
+        ASSERT_EQ(test::run_glance("render torus --env-rotate 90 --env-range " + range + " --size 64x48 --spp 1 -q -o " + range + ".png",
+                                   dir.path.string())
+                      .status,
+                  0);
+        EXPECT_EQ(glance::load_image(dir / ("out/torus_sky-r90_" + range + "_0000.png")).pixels, glance::load_image(dir / (range + ".png")).pixels)
+            << range;
+    }
+}
