@@ -74,18 +74,18 @@ class Reader {
   private:
     // A TOML value as the options table's front ends have values: numbers as double, arrays of
     // numbers or of strings, strings, booleans; then set_option's checks on the batch defaults.
-    JobSetting setting(const std::string& key, const toml::node& node) const {
-        const int line = line_of(node);
+    JobSetting setting(const std::string& key, const toml::node& node) const { return checked(key, value_of(key, node), line_of(node)); }
+
+    JobSetting checked(const std::string& key, OptionValue value, int line) const {
         const OptionInfo* o = option(key, front::batch);
         if (!o) fail(line, fmt::format("'{}' is not a key of a job (docs/BATCH.md lists the keys)", printable(cut(key))));
-        JobSetting s{o, value_of(key, node), line};
         RenderJob scratch = default_job(front::batch);
         try {
-            set_option(scratch, *o, s.value);
+            set_option(scratch, *o, value);
         } catch (const Error& e) {
             fail(line, message_for(e, front::batch, [](std::string_view k) { return std::string(k); }));
         }
-        return s;
+        return {o, std::move(value), line};
     }
 
     OptionValue value_of(const std::string& key, const toml::node& node) const {
@@ -174,8 +174,7 @@ class Reader {
             }
             for (const double deg : rotations) {
                 AxisValue v{fmt::format("{}-r{:g}", name, deg), settings, line};
-                v.settings.push_back(setting("env_rotate", toml::value<double>(deg)));
-                v.settings.back().line = line_of(*rotations_node);
+                v.settings.push_back(checked("env_rotate", deg, line_of(*rotations_node)));
                 out.push_back(std::move(v));
             }
         }

@@ -48,8 +48,9 @@ class MapCache {
         const Key key{render.env, render.range, render.env_rotate};
         if (!variant_ || !(variant_key_ == key)) {
             variant_.reset(); // one variant at a time
-            Environment v = render.range == EnvRange::Ldr ? base.value->to_ldr() : *base.value;
-            variant_ = std::make_unique<Environment>(v.rotated(render.env_rotate));
+            if (render.range == EnvRange::Hdr) variant_ = std::make_unique<Environment>(base.value->rotated(render.env_rotate));
+            else if (render.env_rotate == 0.0f) variant_ = std::make_unique<Environment>(base.value->to_ldr());
+            else variant_ = std::make_unique<Environment>(base.value->to_ldr().rotated(render.env_rotate));
             variant_key_ = key;
         }
         return *variant_;
@@ -140,8 +141,7 @@ void render_items(const Job& job, std::span<const PendingItem> items, BatchRun& 
             // The model: loaded when the items reach it, released when they leave it.
             if (model.path != render.model) {
                 model.release();
-                model = {};
-                model.path = render.model;
+                model = ModelSlot{render.model, {}, {}, {}};
                 try {
                     model.scene.value = std::make_unique<Scene>(load_scene(render.model, render.read, render.settings.film.limits));
                 } catch (const Error& e) {
@@ -164,7 +164,8 @@ void render_items(const Job& job, std::span<const PendingItem> items, BatchRun& 
             if (load_env_s >= 0) record.timings.emplace_back("load_env", load_env_s);
             clock.lap();
             const Scene& scene = *model.scene.value;
-            check_not_a_model_file((run.dir / item.output).string(), scene);
+            for (const std::string* path : {&item.output, &item.layers_output})
+                if (!path->empty()) check_not_a_model_file((run.dir / *path).string(), scene);
             if (const std::string w = place_item_camera(settings, render, job, item, scene); !w.empty())
                 warn(run.quiet, render.model + ": " + w);
             const RenderedLayers out = gl ? RenderedLayers{render_gl(scene, env, settings), {}} : render_layers(*model.accel, env, settings);
