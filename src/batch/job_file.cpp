@@ -276,7 +276,9 @@ class Reader {
             bool placed_by_option = false;
             const toml::node* turntable_only = nullptr;
             const toml::node* orbit_only = nullptr;
-            for (const auto& [key, value] : in_file_order(*entry.as_table())) {
+            for (const auto& field : in_file_order(*entry.as_table())) {
+                const std::string& key = field.first; // not a structured binding: lambdas capture it (clang 14)
+                const toml::node* value = field.second;
                 const int line = line_of(*value);
                 const auto number = [&](double lo, double hi) {
                     const OptionValue v = value_of(key, *value);
