@@ -42,7 +42,7 @@ class Reader {
         Job job;
         job.file = name_;
         const toml::node *models = nullptr, *maps = nullptr, *looks = nullptr, *vary = nullptr, *cameras = nullptr;
-        const JobSetting *model = nullptr, *env = nullptr;
+        int model_line = 0, env_line = 0; // of the model and env keys, when given
         for (const auto& [key, node] : in_file_order(root)) {
             if (key == "models") models = node;
             else if (key == "maps") maps = node;
@@ -55,13 +55,13 @@ class Reader {
                 job.output = *text, job.output_line = line_of(*node);
             } else {
                 job.settings.push_back(setting(key, *node));
-                if (key == "model") model = &job.settings.back();
-                if (key == "env") env = &job.settings.back();
+                if (key == "model") model_line = job.settings.back().line;
+                if (key == "env") env_line = job.settings.back().line;
             }
         }
         // The axes default to the job's own model and map (the options' defaults: the teapot, the sky).
-        if (model && models) fail(model->line, "model: give model or models, not both");
-        if (env && maps) fail(env->line, "env: give env or maps, not both");
+        if (model_line && models) fail(model_line, "model: give model or models, not both");
+        if (env_line && maps) fail(env_line, "env: give env or maps, not both");
         job.models = models ? axis(*models, "models", "model") : std::vector<AxisValue>{single(job.settings, "model", "teapot")};
         job.maps = maps ? axis(*maps, "maps", "env") : std::vector<AxisValue>{single(job.settings, "env", "default")};
         std::erase_if(job.settings, [](const JobSetting& s) { return s.option->key == "model" || s.option->key == "env"; });
@@ -130,6 +130,11 @@ class Reader {
                     fail(values[i].line, fmt::format("{}: the name '{}' is taken (line {}); give each a name", axis, values[i].name, values[j].line));
     }
 
+    // The name of a model or map not named: a built-in's or "default" as it is, a file's stem.
+    static std::string name_of(const std::string& path) {
+        return clean(path == "default" || is_builtin_model(path) ? path : std::filesystem::path(path).stem().string());
+    }
+
     // models or maps: strings (paths, built-in names) or tables {path, name, rotations, options...}.
     std::vector<AxisValue> axis(const toml::node& node, std::string_view axis_key, std::string_view option_key) const {
         const toml::array* list = node.as_array();
@@ -165,8 +170,7 @@ class Reader {
             }
             const OptionInfo* o = option(option_key, front::batch);
             settings.insert(settings.begin(), JobSetting{o, path, line});
-            const bool named = !name.empty();
-            if (!named) name = clean(path == "default" || is_builtin_model(path) ? path : std::filesystem::path(path).stem().string());
+            if (name.empty()) name = name_of(path);
             check_name(name, line, axis_key);
             if (rotations.empty()) {
                 out.push_back({name, std::move(settings), line});
@@ -185,9 +189,8 @@ class Reader {
     AxisValue single(const std::vector<JobSetting>& settings, std::string_view key, std::string_view fallback) const {
         for (const JobSetting& s : settings)
             if (s.option->key == key) {
-                const std::string& path = std::get<std::string>(s.value);
-                AxisValue v{clean(path == "default" || is_builtin_model(path) ? path : std::filesystem::path(path).stem().string()), {s}, s.line};
-                if (v.name.empty() || v.name.front() == '.') v.name = std::string(key);
+                AxisValue v{name_of(std::get<std::string>(s.value)), {s}, s.line};
+                if (v.name.empty() || v.name.front() == '.') v.name = std::string(key); // "-", ".hidden.obj"
                 return v;
             }
         return {std::string(fallback), {JobSetting{option(key, front::batch), std::string(fallback), 0}}, 0};
