@@ -81,7 +81,7 @@ void check_output_path(const Job& job, const std::string& path) {
     try {
         format_from_path(path);
     } catch (const Error& e) {
-        pattern_error(job, fmt::format("'{}': {}", printable(path), e.problem().empty() ? e.what() : e.problem()));
+        pattern_error(job, e.what()); // names the path
     }
 }
 

@@ -176,3 +176,18 @@ TEST(BatchViews, OrbitViewsSpreadEvenlyOverTheSphereOrHemisphere) {
         EXPECT_LE(v.elevation_deg, 89.0f);
     }
 }
+
+// An item with layers writes an EXR beside its image, or the one EXR its pattern names.
+TEST(BatchJob, LayersGoToAnExrBesideTheImageOrToThePatternsExr) {
+    const auto first = [](const std::string& text) { return glance::job_items(parse(text))[0]; };
+    const glance::JobItem plain = first("output = \"{model}/{look}_{frame:03}.png\"\n");
+    EXPECT_EQ(plain.output, "teapot/default_000.png");
+    EXPECT_EQ(plain.layers_output, "");
+    const glance::JobItem beside = first("aov = [\"depth\"]\noutput = \"{model}/{look}_{frame:03}.png\"\n");
+    EXPECT_EQ(beside.layers_output, "teapot/default_000.exr");
+    const glance::JobItem one = first("aov = \"depth,normal\"\noutput = \"{model}_{view}.exr\"\n");
+    EXPECT_EQ(one.output, "teapot_0.exr");
+    EXPECT_EQ(one.layers_output, one.output);
+    const glance::JobItem looks = first("output = \"{model}_{frame}.png\"\n[[looks]]\nname = \"a\"\naov = [\"alpha\"]\n");
+    EXPECT_EQ(looks.layers_output, "teapot_0.exr") << "a look's layers";
+}
