@@ -257,3 +257,17 @@ env_range = "ldr"
             << range;
     }
 }
+
+// An edited job renders again the items whose parameters changed, and only those.
+TEST(Batch, ARerunOfAnEditedJobRendersTheItemsItChanged) {
+    test::ScratchDir dir;
+    const std::string job = "size = [32, 32]\nmodels = [\"sphere\"]\n[[looks]]\nname = \"a\"\nior = 1.3\n[[looks]]\nname = \"b\"\nior = ";
+    test::write_bytes(dir / "job.toml", job + "1.5\n");
+    ASSERT_EQ(test::run_glance("batch job.toml -q -o out", dir.path.string()).status, 0);
+    const std::string before = test::read_bytes(dir / "out/sphere_default_b_0000.png");
+    test::write_bytes(dir / "job.toml", job + "2.4\n");
+    const test::RunResult r = test::run_glance("batch job.toml -q -o out --threads 2", dir.path.string());
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.err.find("2 items: 1 rendered, 1 skipped"), std::string::npos) << r.err << " (--threads changes no parameter)";
+    EXPECT_NE(test::read_bytes(dir / "out/sphere_default_b_0000.png"), before);
+}
