@@ -49,9 +49,11 @@ glance_test(test_surface render/test_surface_materials.cpp)
 glance_test(test_options options/test_options.cpp)
 glance_test(test_cli LINK glance_cli cli/test_parse.cpp cli/test_bad_input.cpp cli/test_interrupt.cpp
   cli/test_fresnel_command.cpp cli/test_compare_plot.cpp cli/test_finite.cpp cli/test_aov.cpp cli/test_camera_choice.cpp
-  cli/test_named_inputs.cpp)
+  cli/test_named_inputs.cpp cli/test_batch.cpp)
 target_link_libraries(test_cli PRIVATE PkgConfig::ZLIB) # PNG files of known bytes (scene/texture_support.h)
 glance_test(test_materials fresnel/test_materials.cpp)
+# glance batch's library half (glance/batch/, glance/io/sha256.h): the job file, its items, the manifest.
+glance_test(test_batch batch/test_sha256.cpp batch/test_job.cpp batch/test_manifest.cpp)
 glance_test(test_version version/test_version.cpp)
 glance_test(test_plot LINK glance_internal plot/test_canvas.cpp)
 target_link_libraries(test_plot PRIVATE PkgConfig::STB) # stb_easy_font, the reference count
@@ -105,7 +107,7 @@ glance_test(test_view_state LINK glance_view view/test_view_state.cpp)
 # The man page (packaging/make-manpage.sh) documents every command, and renders; the bash
 # completion completes commands, options and values against the built program.
 add_test(NAME packaging.man_page_documents_every_command
-  COMMAND bash -c "test -s glance.1 && for c in render compare view fresnel plot info; do grep -q \"^.SS glance $c\" glance.1 || { echo \"no section for $c\"; exit 1; }; done && man -l -Tutf8 glance.1 | grep -q -- --screenshot"
+  COMMAND bash -c "test -s glance.1 && for c in render compare view fresnel plot info batch; do grep -q \"^.SS glance $c\" glance.1 || { echo \"no section for $c\"; exit 1; }; done && man -l -Tutf8 glance.1 | grep -q -- --screenshot"
   WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
 add_test(NAME packaging.bash_completion_completes_commands_options_and_values
   COMMAND ${PROJECT_SOURCE_DIR}/packaging/check-completion.sh $<TARGET_FILE:glance_program>)
