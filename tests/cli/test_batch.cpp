@@ -12,7 +12,6 @@
 #include <chrono>
 #include <csignal>
 #include <map>
-#include <regex>
 #include <sstream>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -41,8 +40,13 @@ std::map<std::string, int> statuses(const std::string& manifest, std::size_t fro
     std::string line;
     for (std::size_t n = 0; std::getline(lines, line); ++n) {
         if (n < from) continue;
-        std::smatch m;
-        if (std::regex_search(line, m, std::regex("\"status\":\"([a-z]+)\""))) ++count[m[1]];
+        // The record's "status":"WORD" (std::regex trips GCC 12's -Wmaybe-uninitialized under the
+        // sanitizer build's -O1).
+        const std::string key = "\"status\":\"";
+        const std::size_t at = line.find(key);
+        if (at == std::string::npos) continue;
+        const std::size_t begin = at + key.size(), end = line.find('"', begin);
+        if (end != std::string::npos) ++count[line.substr(begin, end - begin)];
     }
     return count;
 }
