@@ -36,9 +36,9 @@ template <std::size_t N> std::string_view lookup(const std::array<FieldFlag, N>&
 
 } // namespace
 
-std::string eta_range() { return fmt::format("[{:g}, {:g}]", fresnel::kMinEta, fresnel::kMaxEta); }
-std::string f0_range() { return fmt::format("[0, {:.3f}]", fresnel::kMaxF0 - 0.0005); } // rounded down: 0.996
-std::string k_range() { return fmt::format("[0, {:g}]", fresnel::kMaxK); }
+std::string eta_range() { return range_text(fresnel::kMinEta, fresnel::kMaxEta); }
+std::string f0_range() { return f0_range_text(); }
+std::string k_range() { return range_text(0.0, fresnel::kMaxK); }
 
 std::string message_for(Command command, const Error& e) {
     switch (command) {

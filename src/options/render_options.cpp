@@ -32,10 +32,6 @@ glm::vec3 vec3(const OptionValue& v) {
 const std::string& text(const OptionValue& v) { return std::get<std::string>(v); }
 bool flag(const OptionValue& v) { return std::get<bool>(v); }
 
-std::string range_text(double lo, double hi) { return fmt::format("[{:g}, {:g}]", lo, hi); }
-// F0's range as help texts write it: rounded down, so that the value written is inside.
-std::string f0_range() { return fmt::format("[0, {:.3f}]", fresnel::kMaxF0 - 0.0005); }
-
 std::vector<std::string_view> tone_map_words() {
     std::vector<std::string_view> words;
     for (const ToneMapInfo& t : tone_maps()) words.push_back(t.name);
@@ -119,7 +115,7 @@ std::vector<OptionInfo> make_table() {
          .help = "Relative index of refraction eta in " + range_text(fresnel::kMinEta, fresnel::kMaxEta), .fronts = kEvery,
          .fields = {"ior"}, .set = [](RenderJob& j, const OptionValue& v) { j.settings.look.material.surface = DielectricIndex{real(v)}; }});
     add({.key = "f0", .type = T::Number, .form = "F0", .min = 0, .max = fresnel::kMaxF0,
-         .help = "Reflectance at normal incidence in " + f0_range() + ", instead of {ior}", .fronts = kEvery, .fields = {"f0"},
+         .help = "Reflectance at normal incidence in " + f0_range_text() + ", instead of {ior}", .fronts = kEvery, .fields = {"f0"},
          .set = [](RenderJob& j, const OptionValue& v) { j.settings.look.material.surface = DielectricF0{real(v)}; }});
     add({.key = "material", .form = "NAME", .help = "Named material, instead of {ior}: " + material_names(),
          .fronts = kEvery, .fields = {"material", "conductor eta", "conductor k"},
@@ -328,6 +324,9 @@ void complete_job(RenderJob& job) {
         s.camera.position = s.camera.look_at + framing_direction(s.camera.up);
     }
 }
+
+std::string range_text(double lo, double hi) { return fmt::format("[{:g}, {:g}]", lo, hi); }
+std::string f0_range_text() { return fmt::format("[0, {:.3f}]", fresnel::kMaxF0 - 0.0005); }
 
 std::string spell_help(std::string_view help, std::string (*spell)(std::string_view key)) {
     std::string out;

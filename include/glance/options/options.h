@@ -116,6 +116,11 @@ GLANCE_API RenderJob default_job(unsigned front);
 /// flags given replace the file's; the camera stand-in until the model is loaded.
 GLANCE_API void complete_job(RenderJob& job);
 
+/// A range as help texts write it ("[0.001, 1000]"), and F0's, rounded down so that the value
+/// written lies inside it ("[0, 0.996]").
+GLANCE_API std::string range_text(double lo, double hi);
+GLANCE_API std::string f0_range_text();
+
 /// An option's help with each {key} as the front end spells it (spell("ior") → "--ior").
 GLANCE_API std::string spell_help(std::string_view help, std::string (*spell)(std::string_view key));
 /// A library error as a front end's user reads it: "<option>: <problem>", each field of
